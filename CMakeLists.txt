@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(omnitopo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Contract policy: "abort" (tests, fuzz, debug) or "report" (flight builds: a violation throws
+# omnitopo::ContractViolation, which the edge catches and reports).
+set(OMNITOPO_CONTRACTS "abort" CACHE STRING "Contract violation policy: abort or report")
+set_property(CACHE OMNITOPO_CONTRACTS PROPERTY STRINGS abort report)
+# Checked builds run every type's checkInvariants() at the end of each mutation (O(size) each).
+option(OMNITOPO_CHECKED "Check invariants after every mutation" ON)
+option(OMNITOPO_WERROR "Treat warnings as errors" OFF)
+option(OMNITOPO_TESTS "Build the property and example tests" ON)
+option(OMNITOPO_BENCH "Build the Google Benchmark binaries" ON)
+# Fuzz targets need clang (libFuzzer + ASan + UBSan): configure a separate build with CXX=clang++.
+option(OMNITOPO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+set(OMNITOPO_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (worlds, tsplib)")
+
+if(NOT OMNITOPO_CONTRACTS MATCHES "^(abort|report)$")
+  message(FATAL_ERROR "OMNITOPO_CONTRACTS must be abort or report, not '${OMNITOPO_CONTRACTS}'")
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(cmake/subdirs.cmake)
+
+add_library(omnitopo_options INTERFACE)
+target_compile_options(omnitopo_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${OMNITOPO_WERROR}>:-Werror>)
+target_compile_definitions(omnitopo_options INTERFACE
+  $<$<STREQUAL:${OMNITOPO_CONTRACTS},report>:OMNITOPO_CONTRACTS_REPORT=1>
+  $<$<BOOL:${OMNITOPO_CHECKED}>:OMNITOPO_CHECKED=1>)
+target_include_directories(omnitopo_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+if(OMNITOPO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OMNITOPO_FUZZ needs clang: configure with CXX=clang++")
+  endif()
+  target_compile_options(omnitopo_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  target_link_options(omnitopo_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+foreach(dir solvers planner harness)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(OMNITOPO_TESTS AND NOT OMNITOPO_FUZZ)
+  enable_testing()
+  add_subdirectory(property_tests)
+endif()
+if(OMNITOPO_BENCH AND NOT OMNITOPO_FUZZ)
+  add_subdirectory(bench)
+endif()
+if(OMNITOPO_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,7 @@
+# Tests mirror the source tree: property_tests/core, property_tests/solvers, ... each with its CMakeLists.txt.
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+# The shared/ folder (worlds, tsplib) as the tests see it.
+add_compile_definitions(OMNITOPO_SHARED_DIR="${OMNITOPO_SHARED_DIR}")
+omnitopo_add_subdirectories()
