@@ -1,5 +1,10 @@
 # core/: pure value types and algorithms. std and Eigen only: no IO, clock, logging or globals.
 add_library(omnitopo_core STATIC
   contract.cpp
+  descriptor.cpp
+  visibility.cpp
+  frontier.cpp
+  spatial_hash.cpp
+  topo_graph.cpp
 )
 target_link_libraries(omnitopo_core PUBLIC Eigen3::Eigen omnitopo_options)

@@ -1,0 +1,184 @@
+#include "core/frontier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/sector_math.h"
+
+namespace omnitopo {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
+}  // namespace
+
+FrontierConfig FrontierConfig::paperLiteral() {
+  FrontierConfig c;
+  c.heading_rule = HeadingRule::DropContaining;
+  c.placement = Placement::Midpoint;
+  c.merge_distance = 0.0;
+  return c;
+}
+
+Status FrontierConfig::validate() const {
+  if (!std::isfinite(phi_d_deg) || phi_d_deg < 0.0 || phi_d_deg >= 360.0)
+    return Error{"must be in [0, 360) degrees", "frontier.phi_d_deg"};
+  if (!finitePositive(tau_d)) return Error{"must be finite and positive", "frontier.tau_d"};
+  if (!std::isfinite(max_interval_deg) || max_interval_deg <= 0.0 || max_interval_deg > 360.0)
+    return Error{"must be in (0, 360] degrees", "frontier.max_interval_deg"};
+  if (!std::isfinite(clearance) || clearance < 0.0) return Error{"must be finite and ≥ 0", "frontier.clearance"};
+  if (!std::isfinite(min_distance) || min_distance < 0.0)
+    return Error{"must be finite and ≥ 0", "frontier.min_distance"};
+  if (!finitePositive(step) || step > 10.0) return Error{"must be in (0, 10] metres", "frontier.step"};
+  if (!std::isfinite(max_shift_deg) || max_shift_deg < 0.0 || max_shift_deg > 90.0)
+    return Error{"must be in [0, 90] degrees", "frontier.max_shift_deg"};
+  if (!std::isfinite(merge_distance) || merge_distance < 0.0)
+    return Error{"must be finite and ≥ 0", "frontier.merge_distance"};
+  return Ok{};
+}
+
+int intervalWidth(const Interval& iv, int n) { return (iv.right - iv.left + n) % n + 1; }
+
+bool intervalContains(const Interval& iv, int s, int n) { return (s - iv.left + n) % n < intervalWidth(iv, n); }
+
+std::vector<Interval> traversableIntervals(const Descriptor& D, const FrontierConfig& cfg) {
+  OMNITOPO_EXPECTS("FRONT-1", !D.empty());
+  const int n = D.size();
+  const double width_deg = 360.0 / n;
+  std::vector<Interval> out;
+
+  // (a) runs of empty sectors, found from a non-empty sector so that a run through sector 0 stays whole.
+  int anchor = -1;
+  for (int j = 0; j < n && anchor < 0; ++j)
+    if (!D.isEmptySector(j)) anchor = j;
+  if (anchor < 0) {
+    out.push_back({0, n - 1, IntervalKind::Empty});  // a full empty circle is wider than any φ_d < 360°
+  } else {
+    for (int step = 1; step <= n; ++step) {
+      const int j = (anchor + step) % n;
+      if (!D.isEmptySector(j) || D.isEmptySector((j - 1 + n) % n)) continue;
+      int len = 0;
+      while (D.isEmptySector((j + len) % n)) ++len;
+      if (len * width_deg > cfg.phi_d_deg) out.push_back({j, (j + len - 1) % n, IntervalKind::Empty});
+    }
+  }
+  // (b) depth discontinuities between neighbours j and j+1.
+  for (int j = 0; j < n; ++j) {
+    const int k = (j + 1) % n;
+    if (n > 1 && std::abs(static_cast<double>(D[j]) - D[k]) > cfg.tau_d)
+      out.push_back({j, k, IntervalKind::Discontinuity});
+  }
+  std::sort(out.begin(), out.end(), [](const Interval& a, const Interval& b) {
+    return a.left != b.left ? a.left < b.left : a.kind < b.kind;
+  });
+  return out;
+}
+
+std::vector<Interval> splitIntervals(const std::vector<Interval>& intervals, int n, const FrontierConfig& cfg) {
+  const double width_deg = 360.0 / n;
+  std::vector<Interval> out;
+  for (const Interval& iv : intervals) {
+    const int w = intervalWidth(iv, n);
+    const int parts = std::max(1, static_cast<int>(std::ceil(w * width_deg / cfg.max_interval_deg - 1e-9)));
+    const int effective = std::min(parts, w);
+    int start = iv.left;
+    for (int p = 0; p < effective; ++p) {
+      const int len = w / effective + (p < w % effective ? 1 : 0);
+      out.push_back({start, (start + len - 1) % n, iv.kind});
+      start = (start + len) % n;
+    }
+  }
+  OMNITOPO_ENSURES("FRONT-4", out.size() >= intervals.size());
+  return out;
+}
+
+Eigen::Vector2d midpointOf(const Descriptor& D, const Interval& iv) {
+  const double w = D.sectorWidthRad();
+  auto boundary = [&](int j) {
+    const double a = (j + 0.5) * w;
+    return Eigen::Vector2d(D[j] * std::cos(a), D[j] * std::sin(a));
+  };
+  return 0.5 * (boundary(iv.left) + boundary(iv.right));
+}
+
+double obstacleClearance(const Descriptor& D, const SectorGeometry& g, double px, double py) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < D.size(); ++j)
+    if (!D.isEmptySector(j)) best = std::min(best, distanceToSectorArc(g, j, D[j], px, py));
+  return best;
+}
+
+namespace {
+// FRONT-7: the nearest acceptable position to the midpoint: bearings tried in order 0, +s, -s, +2s, ... and
+// for each, ranges from the midpoint's inward. Accepted: clearance ≥ cfg.clearance from every obstacle arc, and
+// a clear corridor from the node.
+std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const SectorGeometry& g,
+                                                  const Eigen::Vector2d& mid, double height,
+                                                  const FrontierConfig& cfg, const VisibilityConfig& vis) {
+  const double rho0 = mid.norm();
+  if (!(rho0 >= cfg.min_distance) || rho0 == 0.0) return std::nullopt;
+  const double beta0 = std::atan2(mid.y(), mid.x());
+  const double shift_step = g.widthRad() / 2.0;
+  const int shifts = static_cast<int>(std::floor(cfg.max_shift_deg * kDeg / shift_step + 1e-9));
+  VisibilityConfig corridor = vis;
+  corridor.rule = SightRule::Corridor;
+  for (int s = 0; s <= 2 * shifts; ++s) {
+    const double beta = beta0 + (s == 0 ? 0.0 : (s % 2 == 1 ? 1.0 : -1.0) * ((s + 1) / 2) * shift_step);
+    const double c = std::cos(beta), si = std::sin(beta);
+    for (double rho = rho0; rho >= cfg.min_distance; rho -= cfg.step) {
+      const double px = rho * c, py = rho * si;
+      if (obstacleClearance(D, g, px, py) < cfg.clearance) continue;
+      if (sightLine(D, g, Vec3::Zero(), Vec3(px, py, 0.0), height, corridor) != Sight::Clear) continue;
+      return Eigen::Vector2d(px, py);
+    }
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, const Vec3& node_W,
+                                std::optional<double> prev_heading_rad, double height, const FrontierConfig& cfg,
+                                const VisibilityConfig& vis) {
+  OMNITOPO_EXPECTS("FRONT-1", !D.empty() && g.size() == D.size() && node_W.allFinite());
+  const int n = D.size();
+  CandidateSet out;
+  out.intervals = splitIntervals(traversableIntervals(D, cfg), n, cfg);
+  std::optional<int> heading_sector;
+  if (cfg.heading_rule == HeadingRule::DropContaining && prev_heading_rad && std::isfinite(*prev_heading_rad))
+    heading_sector = sector_math::exactSector(std::cos(*prev_heading_rad), std::sin(*prev_heading_rad), n);
+
+  for (const Interval& iv : out.intervals) {
+    if (heading_sector && intervalContains(iv, *heading_sector, n)) {
+      ++out.dropped_heading;
+      continue;
+    }
+    Eigen::Vector2d p = midpointOf(D, iv);
+    if (cfg.placement == Placement::Clearance) {
+      const auto placed = placeWithClearance(D, g, p, height, cfg, vis);
+      if (!placed) {
+        ++out.dropped_placement;
+        continue;
+      }
+      p = *placed;
+    }
+    const Vec3 pos(node_W.x() + p.x(), node_W.y() + p.y(), node_W.z());
+    const bool near_earlier = std::any_of(out.candidates.begin(), out.candidates.end(), [&](const Candidate& c) {
+      return (c.position_W - pos).head<2>().norm() < cfg.merge_distance;
+    });
+    if (near_earlier) {
+      ++out.merged;
+      continue;
+    }
+    out.candidates.push_back({iv, pos});
+  }
+  OMNITOPO_ENSURES("FRONT-5", !heading_sector || std::none_of(out.candidates.begin(), out.candidates.end(),
+                                                              [&](const Candidate& c) {
+                                                                return intervalContains(c.interval,
+                                                                                        *heading_sector, n);
+                                                              }));
+  return out;
+}
+
+}  // namespace omnitopo

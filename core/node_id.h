@@ -1,0 +1,24 @@
+#pragma once
+// Strong node ids: stable, never reused (GRAPH-6).
+
+#include <compare>
+#include <cstdint>
+#include <functional>
+#include <limits>
+
+namespace omnitopo {
+
+/// Identifier of a graph node; NodeId{} is invalid.
+struct NodeId {
+  static constexpr std::uint32_t kInvalid = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t value = kInvalid;
+  constexpr bool valid() const { return value != kInvalid; }
+  constexpr auto operator<=>(const NodeId&) const = default;
+};
+
+}  // namespace omnitopo
+
+template <>
+struct std::hash<omnitopo::NodeId> {
+  std::size_t operator()(const omnitopo::NodeId& id) const noexcept { return std::hash<std::uint32_t>{}(id.value); }
+};

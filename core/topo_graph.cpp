@@ -1,0 +1,375 @@
+#include "core/topo_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <string>
+
+namespace omnitopo {
+
+namespace {
+std::string idText(NodeId id) { return "node " + std::to_string(id.value); }
+double distance(const Vec3& a, const Vec3& b) { return (a - b).norm(); }
+}  // namespace
+
+GraphConfig GraphConfig::paperLiteral() {
+  GraphConfig c;
+  c.frontier = FrontierConfig::paperLiteral();
+  c.visibility.rule = SightRule::Window;
+  c.min_node_spacing = 0.0;
+  return c;
+}
+
+Status GraphConfig::validate() const {
+  if (Status s = descriptor.validate(); !s) return s;
+  if (Status s = frontier.validate(); !s) return s;
+  if (Status s = visibility.validate(); !s) return s;
+  if (!std::isfinite(min_node_spacing) || min_node_spacing < 0.0 || min_node_spacing > descriptor.d_max)
+    return Error{"must be in [0, d_max] metres, got " + std::to_string(min_node_spacing), "graph.min_node_spacing"};
+  if (bounds && (!bounds->min.allFinite() || !bounds->max.allFinite() ||
+                 !(bounds->min.array() < bounds->max.array()).all()))
+    return Error{"min must be finite and below max on every axis", "graph.bounds"};
+  return Ok{};
+}
+
+TopoGraph::TopoGraph(const GraphConfig& cfg)
+    : cfg_(cfg), geometry_(cfg.descriptor.sectorCount()), index_(cfg.descriptor.d_max) {}
+
+Result<TopoGraph> TopoGraph::create(const GraphConfig& cfg) {
+  if (Status s = cfg.validate(); !s) return s.error();
+  return TopoGraph(cfg);
+}
+
+Status TopoGraph::checkDescriptor(const Descriptor& D, const char* where) const {
+  if (D.size() != geometry_.size())
+    return Error{"descriptor has " + std::to_string(D.size()) + " sectors, the graph needs " +
+                     std::to_string(geometry_.size()),
+                 where};
+  if (D.dMax() != static_cast<float>(cfg_.descriptor.d_max))
+    return Error{"descriptor d_max " + std::to_string(D.dMax()) + " differs from the graph's " +
+                     std::to_string(cfg_.descriptor.d_max),
+                 where};
+  if (!D.entriesInRange()) return Error{"descriptor entries outside (0, d_max]", where};
+  return Ok{};
+}
+
+Status TopoGraph::checkPosition(const Vec3& p, const char* where) const {
+  if (!p.allFinite()) return Error{"position is not finite", where};
+  return Ok{};
+}
+
+const Node* TopoGraph::find(NodeId id) const {
+  if (!id.valid() || id.value >= nodes_.size() || !alive_[id.value]) return nullptr;
+  return &nodes_[id.value];
+}
+
+Node* TopoGraph::live(NodeId id) { return const_cast<Node*>(std::as_const(*this).find(id)); }
+
+NodeId TopoGraph::newNode(NodeType type, const Vec3& p, NodeId parent) {
+  const NodeId id{static_cast<std::uint32_t>(nodes_.size())};
+  Node n;
+  n.id = id;
+  n.type = type;
+  n.position_W = p;
+  n.parent = parent;
+  nodes_.push_back(std::move(n));
+  alive_.push_back(true);
+  index_.insert(id, p);
+  (type == NodeType::Waypoint ? waypoints_ : frontiers_)++;
+  return id;
+}
+
+void TopoGraph::addEdge(NodeId a, NodeId b) {
+  Node& na = nodes_[a.value];
+  Node& nb = nodes_[b.value];
+  const double c = distance(na.position_W, nb.position_W);
+  auto insertSorted = [](auto& v, auto value, auto key) {
+    v.insert(std::upper_bound(v.begin(), v.end(), value, [&](const auto& x, const auto& y) { return key(x) < key(y); }),
+             value);
+  };
+  auto edgeKey = [](const Edge& e) { return e.to; };
+  auto idKey = [](NodeId id) { return id; };
+  insertSorted(na.adjacent, Edge{b, c}, edgeKey);
+  insertSorted(nb.adjacent, Edge{a, c}, edgeKey);
+  if (nb.type == NodeType::Frontier) insertSorted(na.frontier_adjacent, b, idKey);
+  if (na.type == NodeType::Frontier) insertSorted(nb.frontier_adjacent, a, idKey);
+  ++edges_;
+}
+
+void TopoGraph::refreshEdgeCosts(Node& n) {
+  for (Edge& e : n.adjacent) {
+    Node& other = nodes_[e.to.value];
+    e.cost = distance(n.position_W, other.position_W);
+    for (Edge& back : other.adjacent)
+      if (back.to == n.id) back.cost = distance(other.position_W, n.position_W);
+  }
+}
+
+Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor& D) {
+  if (start_.valid()) return Error{"the start node exists already", "graph.start"};
+  if (Status s = checkPosition(position_W, "start"); !s) return s.error();
+  if (Status s = checkDescriptor(D, "start"); !s) return s.error();
+  const NodeId id = newNode(NodeType::Waypoint, position_W, NodeId{});
+  nodes_[id.value].descriptor = D;
+  start_ = id;
+  VisitReport report;
+  report.waypoint = id;
+  grow(nodes_[id.value], report);
+  last_waypoint_ = id;
+  afterMutation();
+  return report;
+}
+
+Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const Descriptor& D) {
+  Node* n = live(id);
+  if (!n) return Error{"no such node (never added, or removed)", idText(id)};
+  if (n->type != NodeType::Frontier) return Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)};
+  if (Status s = checkPosition(position_W, "visit position"); !s) return s.error();
+  if (Status s = checkDescriptor(D, "visit descriptor"); !s) return s.error();
+
+  index_.erase(id, n->position_W);
+  n->position_W = position_W;
+  index_.insert(id, position_W);
+  n->type = NodeType::Waypoint;
+  n->descriptor = D;
+  --frontiers_;
+  ++waypoints_;
+  for (const Edge& e : n->adjacent) {
+    auto& f = nodes_[e.to.value].frontier_adjacent;
+    f.erase(std::remove(f.begin(), f.end(), id), f.end());
+  }
+  refreshEdgeCosts(*n);
+
+  VisitReport report;
+  report.waypoint = id;
+  grow(*n, report);
+  last_waypoint_ = id;
+  afterMutation();
+  return report;
+}
+
+bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
+  for (NodeId h : index_.within(p, cfg_.descriptor.d_max, [&](NodeId i) { return nodes_[i.value].position_W; })) {
+    const Node& hn = nodes_[h.value];
+    if (h == except || hn.type != NodeType::Waypoint) continue;
+    if (sightLine(hn.descriptor, geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) ==
+        Sight::Clear)
+      return true;
+  }
+  return false;
+}
+
+void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
+  const NodeId wid = waypoint_ref.id;
+  std::optional<double> prev_heading;
+  if (last_waypoint_.valid() && last_waypoint_ != wid) {
+    const Vec3 d = nodes_[last_waypoint_.value].position_W - waypoint_ref.position_W;
+    if (d.head<2>().norm() > 0.0) prev_heading = std::atan2(d.y(), d.x());
+  }
+  report.candidates = frontierCandidates(waypoint_ref.descriptor, geometry_, waypoint_ref.position_W, prev_heading,
+                                         cfg_.descriptor.height, cfg_.frontier, cfg_.visibility);
+  auto positionOf = [&](NodeId i) { return nodes_[i.value].position_W; };
+  for (const Candidate& c : report.candidates.candidates) {
+    if (cfg_.bounds && !cfg_.bounds->contains(c.position_W)) {
+      ++report.dropped_bounds;
+      continue;
+    }
+    if (cfg_.min_node_spacing > 0.0 && !index_.within(c.position_W, cfg_.min_node_spacing, positionOf).empty()) {
+      ++report.dropped_spacing;
+      continue;
+    }
+    if (observedByWaypoints(c.position_W, wid)) {
+      ++report.dropped_observed;
+      continue;
+    }
+    const NodeId f = newNode(NodeType::Frontier, c.position_W, wid);
+    addEdge(wid, f);
+    report.added.push_back(f);
+  }
+  // newNode may have grown nodes_: refer to the waypoint by id from here on.
+  const Node& w = nodes_[wid.value];
+  const Vec3 origin = w.position_W;
+  for (NodeId other : index_.within(origin, cfg_.descriptor.d_max, positionOf)) {
+    if (other == wid) continue;
+    const auto& adj = nodes_[wid.value].adjacent;
+    if (std::binary_search(adj.begin(), adj.end(), Edge{other, 0.0},
+                           [](const Edge& a, const Edge& b) { return a.to < b.to; }))
+      continue;
+    if (sightLine(nodes_[wid.value].descriptor, geometry_, origin, nodes_[other.value].position_W,
+                  cfg_.descriptor.height, cfg_.visibility) == Sight::Clear) {
+      addEdge(wid, other);
+      report.connected.push_back(other);
+    }
+  }
+#ifdef OMNITOPO_CHECKED
+  for (NodeId f : report.added) {
+    OMNITOPO_ENSURES("GRAPH-11", !observedByWaypoints(nodes_[f.value].position_W, wid));
+    OMNITOPO_ENSURES("GRAPH-11", !cfg_.bounds || cfg_.bounds->contains(nodes_[f.value].position_W));
+  }
+  for (NodeId other : report.connected) {
+    const Node& w2 = nodes_[wid.value];
+    OMNITOPO_ENSURES("GRAPH-12", sightLine(w2.descriptor, geometry_, w2.position_W, nodes_[other.value].position_W,
+                                           cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
+    OMNITOPO_ENSURES("GRAPH-12", distance(w2.position_W, nodes_[other.value].position_W) < cfg_.descriptor.d_max);
+  }
+#endif
+}
+
+Result<NodeId> TopoGraph::addFrontier(const Vec3& position_W, NodeId parent) {
+  const Node* p = find(parent);
+  if (!p) return Error{"parent does not exist (never added, or removed)", idText(parent)};
+  if (p->type != NodeType::Waypoint) return Error{"parent must be a WAYPOINT", idText(parent)};
+  if (Status s = checkPosition(position_W, "frontier position"); !s) return s.error();
+  const NodeId id = newNode(NodeType::Frontier, position_W, parent);
+  addEdge(parent, id);
+  afterMutation();
+  return id;
+}
+
+Status TopoGraph::connect(NodeId a, NodeId b) {
+  const Node* na = find(a);
+  const Node* nb = find(b);
+  if (!na) return Error{"no such node (never added, or removed)", idText(a)};
+  if (!nb) return Error{"no such node (never added, or removed)", idText(b)};
+  if (a == b) return Error{"an edge needs two distinct nodes", idText(a)};
+  if (std::any_of(na->adjacent.begin(), na->adjacent.end(), [&](const Edge& e) { return e.to == b; }))
+    return Error{"already joined to " + idText(b), idText(a)};
+  addEdge(a, b);
+  afterMutation();
+  return Ok{};
+}
+
+Status TopoGraph::removeFrontier(NodeId id) {
+  Node* n = live(id);
+  if (!n) return Error{"no such node (never added, or removed)", idText(id)};
+  if (n->type != NodeType::Frontier) return Error{"only FRONTIER nodes can be removed", idText(id)};
+  for (const Edge& e : n->adjacent) {
+    Node& other = nodes_[e.to.value];
+    other.adjacent.erase(std::remove_if(other.adjacent.begin(), other.adjacent.end(),
+                                        [&](const Edge& x) { return x.to == id; }),
+                         other.adjacent.end());
+    other.frontier_adjacent.erase(std::remove(other.frontier_adjacent.begin(), other.frontier_adjacent.end(), id),
+                                  other.frontier_adjacent.end());
+    --edges_;
+  }
+  index_.erase(id, n->position_W);
+  n->adjacent = {};
+  n->frontier_adjacent = {};
+  alive_[id.value] = false;
+  --frontiers_;
+  ++removed_;
+  afterMutation();
+  return Ok{};
+}
+
+Result<TargetCheck> TopoGraph::checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const {
+  const Node* t = find(target);
+  if (!t) return Error{"no such node (never added, or removed)", idText(target)};
+  if (Status s = checkPosition(position_W, "check position"); !s) return s.error();
+  if (Status s = checkDescriptor(D, "check descriptor"); !s) return s.error();
+  const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, cfg_.visibility);
+  return sight == Sight::BlockedByObstacle ? TargetCheck::Invalid : TargetCheck::Valid;
+}
+
+std::vector<NodeId> TopoGraph::nodeIds() const {
+  std::vector<NodeId> out;
+  for (const Node& n : nodes_)
+    if (alive_[n.id.value]) out.push_back(n.id);
+  return out;
+}
+
+std::vector<NodeId> TopoGraph::frontierIds() const {
+  std::vector<NodeId> out;
+  for (const Node& n : nodes_)
+    if (alive_[n.id.value] && n.type == NodeType::Frontier) out.push_back(n.id);
+  return out;
+}
+
+std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
+  return index_.within(p, radius, [&](NodeId i) { return nodes_[i.value].position_W; });
+}
+
+std::size_t TopoGraph::bytes() const {
+  std::size_t b = sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() +
+                  geometry_.bytes();
+  for (const Node& n : nodes_)
+    b += n.adjacent.capacity() * sizeof(Edge) + n.frontier_adjacent.capacity() * sizeof(NodeId) +
+         n.descriptor.bytes();
+  return b;
+}
+
+bool TopoGraph::operator==(const TopoGraph& o) const {
+  return nodes_ == o.nodes_ && alive_ == o.alive_ && index_ == o.index_ && start_ == o.start_ &&
+         last_waypoint_ == o.last_waypoint_ && waypoints_ == o.waypoints_ && frontiers_ == o.frontiers_ &&
+         edges_ == o.edges_ && removed_ == o.removed_;
+}
+
+void TopoGraph::afterMutation() const {
+#ifdef OMNITOPO_CHECKED
+  checkInvariants();
+#endif
+}
+
+void TopoGraph::checkInvariants() const {
+  std::size_t waypoints = 0, frontiers = 0, half_edges = 0, removed = 0;
+  for (const Node& n : nodes_) {
+    OMNITOPO_INVARIANT("GRAPH-6", n.id.value < nodes_.size() && &nodes_[n.id.value] == &n);
+    if (!alive_[n.id.value]) {
+      ++removed;
+      OMNITOPO_INVARIANT("GRAPH-6", n.adjacent.empty() && n.frontier_adjacent.empty() && n.type == NodeType::Frontier);
+      OMNITOPO_INVARIANT("GRAPH-6", !index_.containsAt(n.id, n.position_W));
+      continue;
+    }
+    (n.type == NodeType::Waypoint ? waypoints : frontiers)++;
+    OMNITOPO_INVARIANT("GRAPH-9", n.position_W.allFinite());
+    OMNITOPO_INVARIANT("GRAPH-7", index_.containsAt(n.id, n.position_W));
+    if (n.type == NodeType::Waypoint)
+      OMNITOPO_INVARIANT("GRAPH-4", n.descriptor.size() == geometry_.size() &&
+                                        n.descriptor.dMax() == static_cast<float>(cfg_.descriptor.d_max) &&
+                                        n.descriptor.entriesInRange());
+    else
+      OMNITOPO_INVARIANT("GRAPH-4", n.descriptor.empty());
+    std::vector<NodeId> expected_frontiers;
+    for (std::size_t k = 0; k < n.adjacent.size(); ++k) {
+      const Edge& e = n.adjacent[k];
+      OMNITOPO_INVARIANT("GRAPH-1", e.to != n.id);
+      OMNITOPO_INVARIANT("GRAPH-1", k == 0 || n.adjacent[k - 1].to < e.to);
+      const Node* other = find(e.to);
+      OMNITOPO_INVARIANT("GRAPH-6", other != nullptr);
+      const auto back = std::find_if(other->adjacent.begin(), other->adjacent.end(),
+                                     [&](const Edge& x) { return x.to == n.id; });
+      OMNITOPO_INVARIANT("GRAPH-1", back != other->adjacent.end());
+      OMNITOPO_INVARIANT("GRAPH-2", e.cost == distance(n.position_W, other->position_W) && back->cost == e.cost);
+      if (other->type == NodeType::Frontier) expected_frontiers.push_back(e.to);
+      ++half_edges;
+    }
+    OMNITOPO_INVARIANT("GRAPH-3", n.frontier_adjacent == expected_frontiers);
+    if (n.id != start_) {
+      const Node* p = find(n.parent);
+      OMNITOPO_INVARIANT("GRAPH-5", p != nullptr && p->type == NodeType::Waypoint);
+      OMNITOPO_INVARIANT("GRAPH-5", std::any_of(n.adjacent.begin(), n.adjacent.end(),
+                                                [&](const Edge& e) { return e.to == n.parent; }));
+    }
+  }
+  OMNITOPO_INVARIANT("GRAPH-8", waypoints == waypoints_ && frontiers == frontiers_ && removed == removed_ &&
+                                    half_edges == 2 * edges_ && index_.size() == waypoints + frontiers);
+  OMNITOPO_INVARIANT("GRAPH-5", start_.valid() || nodes_.empty());
+  if (!start_.valid()) return;
+  std::vector<bool> seen(nodes_.size(), false);
+  std::deque<NodeId> queue{start_};
+  seen[start_.value] = true;
+  std::size_t reached = 1;
+  while (!queue.empty()) {
+    const NodeId cur = queue.front();
+    queue.pop_front();
+    for (const Edge& e : nodes_[cur.value].adjacent)
+      if (!seen[e.to.value]) {
+        seen[e.to.value] = true;
+        ++reached;
+        queue.push_back(e.to);
+      }
+  }
+  OMNITOPO_INVARIANT("GRAPH-5", reached == waypoints + frontiers);
+}
+
+}  // namespace omnitopo

@@ -1,0 +1,150 @@
+#pragma once
+// The sparse topological graph (paper III-A, IV-C): visited WAYPOINT nodes holding their descriptor and
+// unvisited FRONTIER nodes, joined by line-of-sight edges with Euclidean costs. Spec: GRAPH-1 .. GRAPH-12.
+// Every operation either succeeds or returns an Error and leaves the graph exactly as it was (GRAPH-10).
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "core/descriptor.h"
+#include "core/frontier.h"
+#include "core/node_id.h"
+#include "core/spatial_hash.h"
+#include "core/visibility.h"
+
+namespace omnitopo {
+
+/// Visited (WAYPOINT) or not yet visited (FRONTIER).
+enum class NodeType { Waypoint, Frontier };
+
+/// One half of an undirected edge, stored at each end.
+struct Edge {
+  NodeId to;
+  double cost = 0.0;  ///< Euclidean distance between the ends, metres (GRAPH-2)
+  bool operator==(const Edge&) const = default;
+};
+
+/// A graph node. Frontiers hold an empty descriptor.
+struct Node {
+  NodeId id;
+  NodeType type = NodeType::Frontier;
+  Vec3 position_W = Vec3::Zero();
+  Descriptor descriptor;              ///< n sectors for a waypoint, empty for a frontier (GRAPH-4)
+  std::vector<Edge> adjacent;         ///< N_adj and C_adj, ascending by id
+  std::vector<NodeId> frontier_adjacent;  ///< N^f_adj = adjacent ∩ FRONTIER, ascending (GRAPH-3)
+  NodeId parent;                      ///< the waypoint that created this node; invalid for the start
+  bool operator==(const Node&) const = default;
+};
+
+/// An axis-aligned box in the world frame, metres.
+struct Box {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  bool contains(const Vec3& p) const { return (p.array() >= min.array()).all() && (p.array() <= max.array()).all(); }
+  bool operator==(const Box&) const = default;
+};
+
+/// Everything the graph needs to grow; validate() before use.
+struct GraphConfig {
+  DescriptorConfig descriptor;
+  FrontierConfig frontier;
+  VisibilityConfig visibility;
+  double min_node_spacing = 1.0;  ///< a candidate nearer than this to any node is dropped, metres
+  std::optional<Box> bounds;      ///< exploration box: candidates outside it are dropped
+
+  /// The paper read literally: window visibility (Δθ = 10°), heading filter, midpoints, no merging or spacing.
+  static GraphConfig paperLiteral();
+  Status validate() const;
+};
+
+/// What one visit did.
+struct VisitReport {
+  NodeId waypoint;
+  CandidateSet candidates;            ///< as generated from the descriptor, with their drop counts
+  std::size_t dropped_bounds = 0;     ///< outside the exploration box
+  std::size_t dropped_spacing = 0;    ///< within min_node_spacing of a node
+  std::size_t dropped_observed = 0;   ///< already observed by a historical waypoint
+  std::vector<NodeId> added;          ///< the new frontier nodes
+  std::vector<NodeId> connected;      ///< nodes joined to the waypoint by the connectivity update
+};
+
+/// The verdict of node correction on a target.
+enum class TargetCheck {
+  Valid,    ///< the current descriptor sees a clear line to it, or cannot judge it (out of range)
+  Invalid,  ///< an obstacle of the current descriptor stands on the line to it: remove it
+};
+
+/// The topological graph. Ids are stable and never reused.
+class TopoGraph {
+ public:
+  /// An empty graph; Error if the config is invalid.
+  static Result<TopoGraph> create(const GraphConfig& cfg);
+
+  /// Adds the start waypoint at position_W with descriptor D and grows frontiers from it. Only once.
+  Result<VisitReport> addStart(const Vec3& position_W, const Descriptor& D);
+  /// Visits frontier id from position_W (where D was taken; the node moves there): FRONTIER → WAYPOINT,
+  /// new frontiers from D not observed by any other waypoint, and line-of-sight edges from D.
+  Result<VisitReport> visit(NodeId id, const Vec3& position_W, const Descriptor& D);
+  /// Adds a frontier at position_W joined to the waypoint parent (no checks of sight; a low-level operation).
+  Result<NodeId> addFrontier(const Vec3& position_W, NodeId parent);
+  /// Joins two distinct existing nodes that are not yet joined.
+  Status connect(NodeId a, NodeId b);
+  /// Removes a frontier node and every edge to it (node correction, unreachable targets).
+  Status removeFrontier(NodeId id);
+  /// Node correction's check of target against descriptor D taken at position_W (VIS-4).
+  Result<TargetCheck> checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const;
+  /// True when a waypoint other than except sees p within d_max with a clear line (the redundancy filter).
+  bool observedByWaypoints(const Vec3& p, NodeId except) const;
+
+  /// The node with this id, or nullptr if it never existed or was removed.
+  const Node* find(NodeId id) const;
+  /// The start node, if added.
+  NodeId start() const { return start_; }
+  /// The waypoint visited last (the start before any visit).
+  NodeId lastWaypoint() const { return last_waypoint_; }
+  /// Live node ids, ascending.
+  std::vector<NodeId> nodeIds() const;
+  /// Live frontier ids, ascending.
+  std::vector<NodeId> frontierIds() const;
+  /// Live nodes within radius of p, ascending (spatial index).
+  std::vector<NodeId> nodesWithin(const Vec3& p, double radius) const;
+
+  std::size_t nodeCount() const { return waypoints_ + frontiers_; }
+  std::size_t waypointCount() const { return waypoints_; }
+  std::size_t frontierCount() const { return frontiers_; }
+  std::size_t edgeCount() const { return edges_; }
+  std::size_t removedCount() const { return removed_; }
+  /// Ids handed out so far (live and removed).
+  std::size_t idCount() const { return nodes_.size(); }
+  const GraphConfig& config() const { return cfg_; }
+  const SectorGeometry& geometry() const { return geometry_; }
+  /// Bytes held by the graph (capacities of every container it owns).
+  std::size_t bytes() const;
+
+  /// GRAPH-1..GRAPH-8: checks every invariant through contracts; run after each mutation in checked builds.
+  void checkInvariants() const;
+  /// Structural equality: the same nodes, edges, counts and index.
+  bool operator==(const TopoGraph& other) const;
+
+ private:
+  explicit TopoGraph(const GraphConfig& cfg);
+  Status checkDescriptor(const Descriptor& D, const char* where) const;
+  Status checkPosition(const Vec3& p, const char* where) const;
+  Node* live(NodeId id);
+  NodeId newNode(NodeType type, const Vec3& p, NodeId parent);
+  void addEdge(NodeId a, NodeId b);
+  void refreshEdgeCosts(Node& n);
+  void grow(Node& waypoint, VisitReport& report);
+  void afterMutation() const;
+
+  GraphConfig cfg_;
+  SectorGeometry geometry_;
+  std::vector<Node> nodes_;   // indexed by id; removed nodes stay as tombstones (alive_ false)
+  std::vector<bool> alive_;
+  SpatialHash index_;
+  NodeId start_, last_waypoint_;
+  std::size_t waypoints_ = 0, frontiers_ = 0, edges_ = 0, removed_ = 0;
+};
+
+}  // namespace omnitopo

@@ -1,0 +1,65 @@
+#pragma once
+// What a waypoint's descriptor says about a straight line from the waypoint to a point (spec VIS-1 .. VIS-4).
+// Used by the redundancy filter (is a candidate already observed?), the connectivity update (line-of-sight
+// edges) and node correction (is the target behind an obstacle?).
+
+#include <cstddef>
+#include <vector>
+
+#include "core/descriptor.h"
+#include "core/result.h"
+
+namespace omnitopo {
+
+/// How a sight line is judged.
+enum class SightRule {
+  Window,    ///< the paper's literal rule: every sector within ±Δθ/2 of the bearing is deeper than the distance
+  Corridor,  ///< a corridor of half-width w along the line stays clear of every sector's depth arc
+};
+
+/// Parameters of sight-line checks; validate() before use.
+struct VisibilityConfig {
+  SightRule rule = SightRule::Corridor;
+  double window_deg = 10.0;         ///< Δθ of the Window rule, degrees, in (0, 360)
+  double corridor_half_width = 0.25;  ///< w of the Corridor rule, metres (vehicle radius plus margin), ≥ 0
+  Status validate() const;
+};
+
+/// The verdict on a sight line from a descriptor's origin to a target.
+enum class Sight {
+  Clear,              ///< the line (corridor) lies in space the descriptor saw free
+  BlockedByObstacle,  ///< a sector with a real return (depth < d_max) blocks it
+  BlockedByUnknown,   ///< no obstacle, but the corridor leaves the observed disc (crosses an empty sector's d_max)
+  OutOfRange,         ///< horizontal distance ≥ d_max, or height offset ≥ h/2: the descriptor cannot tell
+};
+
+/// Cosines and sines of the n sector borders, shared by all sight-line checks of one graph.
+class SectorGeometry {
+ public:
+  /// For n ≥ 1 sectors.
+  explicit SectorGeometry(int n);
+  int size() const { return n_; }
+  double widthRad() const { return width_; }
+  /// Unit vector of border k (bearing k·2π/n), 0 ≤ k ≤ n (border n = border 0).
+  double cosBorder(int k) const { return cos_[static_cast<std::size_t>(k)]; }
+  double sinBorder(int k) const { return sin_[static_cast<std::size_t>(k)]; }
+  std::size_t bytes() const { return (cos_.capacity() + sin_.capacity()) * sizeof(double); }
+
+ private:
+  int n_;
+  double width_;
+  std::vector<double> cos_, sin_;
+};
+
+/// VIS-1..VIS-3: the verdict on the horizontal line from origin_W to target_W, judged by descriptor D taken
+/// at origin_W, with height band h. Precondition: D non-empty, geometry.size() == D.size().
+Sight sightLine(const Descriptor& D, const SectorGeometry& geometry, const Eigen::Vector3d& origin_W,
+                const Eigen::Vector3d& target_W, double height, const VisibilityConfig& cfg);
+
+/// Distance in metres from point (px, py) to the arc of sector j at radius d (origin at 0); VIS-2's geometry.
+double distanceToSectorArc(const SectorGeometry& geometry, int j, double d, double px, double py);
+
+/// Distance in metres from the arc of sector j at radius d to the segment from (0, 0) to (tx, ty).
+double arcToSegmentDistance(const SectorGeometry& geometry, int j, double d, double tx, double ty);
+
+}  // namespace omnitopo
