@@ -212,7 +212,7 @@ Result<FullLayout> computeLayout(const TopDownMap& m) {
   for (int iter = 0; iter < 6; ++iter) {
     bottom = kAxisBelow + (n_rows == 0 ? 0.0 : 8.0 + kLegendRow * static_cast<double>(n_rows));
     scale = std::min((max_side - kMarginLeft - kMarginRight) / w_m, (max_side - top - bottom) / h_m);
-    width = std::max(kMinWidth, std::floor(kMarginLeft + kMarginRight + scale * w_m));
+    width = std::max(std::min(kMinWidth, max_side), std::floor(kMarginLeft + kMarginRight + scale * w_m));
     out.rows = legendRows(measure, out.legend, width - 20.0);
     if (out.rows.size() <= n_rows) break;
     n_rows = out.rows.size();
@@ -225,7 +225,7 @@ Result<FullLayout> computeLayout(const TopDownMap& m) {
   const double map_h = scale * h_m;
   MapLayout& l = out.layout;
   l.width_px = static_cast<int>(width);
-  l.height_px = static_cast<int>(std::ceil(top + map_h + bottom));
+  l.height_px = static_cast<int>(std::ceil(top + map_h + bottom - 1e-6));
   // A narrow map is centred under the title; otherwise it starts after the y axis labels.
   const double left = std::max(kMarginLeft, std::floor((width - map_w) / 2.0 + (kMarginLeft - kMarginRight) / 2.0));
   l.view = MapView{w, scale, left, top};
