@@ -21,7 +21,7 @@ using detail::VAlign;
 
 constexpr Rgb kInk{0.15, 0.15, 0.15};
 constexpr Rgb kFrame{0.35, 0.35, 0.35};
-constexpr Rgb kOccupied{0.23, 0.23, 0.25};
+constexpr Rgb kOccupied{0.33, 0.34, 0.36};
 constexpr Rgb kFree{1.0, 1.0, 1.0};
 constexpr Rgb kUnknown{0.86, 0.86, 0.86};
 constexpr Rgb kObserved{0.84, 0.91, 0.96};
@@ -258,7 +258,7 @@ void drawSymbol(const Canvas& c, Symbol s, double x, double y, double size) {
       break;
     case Symbol::Waypoint:
     case Symbol::Frontier: {
-      const double r = s == Symbol::Waypoint ? size * 0.8 : size;
+      const double r = s == Symbol::Waypoint ? std::max(size * 0.8, 3.2) : std::max(size, 4.5);
       cairo_arc(cr, x, y, r, 0.0, 2.0 * std::numbers::pi);
       c.colour(s == Symbol::Waypoint ? kWaypoint : kFrontier);
       cairo_fill_preserve(cr);
@@ -268,7 +268,7 @@ void drawSymbol(const Canvas& c, Symbol s, double x, double y, double size) {
       break;
     }
     case Symbol::Start: {
-      const double r = size * 1.8;
+      const double r = std::max(size * 1.8, 7.0);
       cairo_move_to(cr, x, y - r);
       cairo_line_to(cr, x + r * 0.87, y + r * 0.5);
       cairo_line_to(cr, x - r * 0.87, y + r * 0.5);
@@ -281,7 +281,7 @@ void drawSymbol(const Canvas& c, Symbol s, double x, double y, double size) {
       break;
     }
     case Symbol::Removed: {
-      const double r = size;
+      const double r = std::max(size, 4.5);
       c.colour(kRemoved);
       cairo_set_line_width(cr, 2.0);
       cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -354,14 +354,14 @@ void drawAxes(const Canvas& c, const MapView& v, double frame_w, double frame_h)
   const double bottom = top + frame_h;
   const AxisRange xr{v.world.min.x, v.world.max.x};
   const AxisRange yr{v.world.min.y, v.world.max.y};
-  const int x_target = std::max(2, static_cast<int>(frame_w / 100.0));
-  const int y_target = std::max(2, static_cast<int>(frame_h / 80.0));
+  const int x_target = std::max(3, static_cast<int>(frame_w / 100.0));
+  const int y_target = std::max(3, static_cast<int>(frame_h / 80.0));
   const double x_step = niceStep(xr.max - xr.min, x_target);
   const double y_step = niceStep(yr.max - yr.min, y_target);
   c.colour(kFrame);
   cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, std::round(left) - 0.5, std::round(top) - 0.5, std::round(frame_w) + 1.0,
-                  std::round(frame_h) + 1.0);
+  // Right and bottom edges are at fractional pixels in general: the frame hugs the map exactly, not a rounding.
+  cairo_rectangle(cr, left - 0.5, top - 0.5, frame_w + 1.0, frame_h + 1.0);
   cairo_stroke(cr);
   c.font(12.0);
   for (const double t : niceTicks(xr, x_target)) {

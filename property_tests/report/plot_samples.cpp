@@ -140,10 +140,11 @@ TopDownMap shaft() {
 
 Series curve(const std::string& name, double final_value, double tau_s, double end_s) {
   Series s{name, {}, {}, {}, false};
+  // Coverage never falls: a saturating curve with plateaus where the vehicle flies through known space.
   for (double t = 0.0; t <= end_s + 1e-9; t += 2.0) {
     s.x.push_back(t);
-    const double wiggle = 1.0 + 0.04 * std::sin(t / 9.0);
-    s.y.push_back(std::fmin(final_value, final_value * (1.0 - std::exp(-t / tau_s)) * wiggle));
+    const double warped = t - 6.0 * std::sin(t / 12.0);
+    s.y.push_back(final_value * (1.0 - std::exp(-warped / tau_s)) / (1.0 - std::exp(-end_s / tau_s)));
   }
   return s;
 }
