@@ -177,6 +177,7 @@ void drawPanel(const Canvas& c, const LinePlot& plot, double x0, double y0) {
 
   AxisRange xr = dataRange(plot, true);
   AxisRange yr = dataRange(plot, false);
+  if (plot.y_from_zero) yr = {std::min(yr.min, 0.0), std::max(yr.max, 0.0)};
   const int x_target = std::max(2, static_cast<int>((frame.right - frame.left) / 110.0));
   const int y_target = std::max(2, static_cast<int>((frame.bottom - frame.top) / 70.0));
   xr = plot.x_range.value_or(niceRange(xr, x_target));

@@ -32,6 +32,7 @@ struct LinePlot {
   std::vector<Series> series;         ///< at least one
   std::optional<AxisRange> x_range;   ///< default: the data's range widened to nice ticks
   std::optional<AxisRange> y_range;   ///< e.g. {0, 100} for coverage in %; samples outside are clipped by the frame
+  bool y_from_zero = true;            ///< without y_range, the automatic y range includes 0 (volumes, coverage)
   LegendPlace legend = LegendPlace::Auto;
   int width_px = 900;                 ///< image width, 200..10000
   int height_px = 600;                ///< image height, 200..10000

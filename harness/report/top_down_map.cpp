@@ -127,7 +127,7 @@ Bounds2 worldView(const TopDownMap& m, bool& content_outside_bounds) {
 }
 
 /// A legend entry: a symbol drawn by kind and its text.
-enum class Symbol { Occupied, Observed, Unknown, Trajectory, Edge, Waypoint, Frontier, Start, Removed, Collision };
+enum class Symbol { Occupied, Free, Observed, Unknown, Trajectory, Edge, Waypoint, Frontier, Start, Removed, Collision };
 struct LegendEntry {
   Symbol symbol;
   std::string text;
@@ -146,7 +146,11 @@ std::vector<LegendEntry> legendEntries(const TopDownMap& m) {
     const auto& c = m.raster->cells;
     if (std::find(c.begin(), c.end(), cell::kOccupied) != c.end()) out.push_back({Symbol::Occupied, "obstacles"});
     if (std::find(c.begin(), c.end(), cell::kObserved) != c.end()) out.push_back({Symbol::Observed, "observed"});
-    if (std::find(c.begin(), c.end(), cell::kUnknown) != c.end()) out.push_back({Symbol::Unknown, "unknown"});
+    if (std::find(c.begin(), c.end(), cell::kUnknown) != c.end()) {
+      // White needs no key on a ground-truth map, but does next to unknown grey.
+      if (std::find(c.begin(), c.end(), cell::kFree) != c.end()) out.push_back({Symbol::Free, "free"});
+      out.push_back({Symbol::Unknown, "unknown"});
+    }
   }
   if (m.trajectory.size() >= 2) {
     char buf[64];
@@ -237,9 +241,13 @@ void drawSymbol(const Canvas& c, Symbol s, double x, double y, double size) {
   cairo_new_path(cr);
   switch (s) {
     case Symbol::Occupied:
+    case Symbol::Free:
     case Symbol::Observed:
     case Symbol::Unknown: {
-      const Rgb fill = s == Symbol::Occupied ? kOccupied : s == Symbol::Observed ? kObserved : kUnknown;
+      const Rgb fill = s == Symbol::Occupied ? kOccupied
+                       : s == Symbol::Free   ? kFree
+                       : s == Symbol::Observed ? kObserved
+                                               : kUnknown;
       cairo_rectangle(cr, x - 7.0, y - 6.0, 14.0, 12.0);
       c.colour(fill);
       cairo_fill_preserve(cr);
@@ -314,11 +322,11 @@ std::uint32_t argb(Rgb c) {
   return 0xff000000U | channel(c.r) << 16U | channel(c.g) << 8U | channel(c.b);
 }
 
-void drawRaster(const Canvas& c, const MapView& v, const OccupancySlice& r) {
+Status drawRaster(const Canvas& c, const MapView& v, const OccupancySlice& r) {
   cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, r.width, r.height);
-  if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
+  if (const cairo_status_t st = cairo_surface_status(img); st != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(img);
-    return;
+    return Error{std::string("cairo cannot hold the raster: ") + cairo_status_to_string(st), "raster"};
   }
   cairo_surface_flush(img);
   unsigned char* data = cairo_image_surface_get_data(img);
@@ -344,6 +352,7 @@ void drawRaster(const Canvas& c, const MapView& v, const OccupancySlice& r) {
   cairo_fill(cr);
   cairo_restore(cr);
   cairo_surface_destroy(img);
+  return Ok{};
 }
 
 void drawAxes(const Canvas& c, const MapView& v, double frame_w, double frame_h) {
@@ -452,7 +461,9 @@ Status drawTopDownMap(const TopDownMap& m, const std::string& png_path) {
   cairo_save(cr);
   cairo_rectangle(cr, v.left_px, v.top_px, frame_w, frame_h);
   cairo_clip(cr);
-  if (m.raster) drawRaster(c, v, *m.raster);
+  if (m.raster) {
+    if (Status st = drawRaster(c, v, *m.raster); !st) return st;
+  }
   if (f.dashed_bounds && m.bounds) {
     const Point2 a = v.toPixel({m.bounds->min.x, m.bounds->max.y});
     const Point2 b = v.toPixel({m.bounds->max.x, m.bounds->min.y});

@@ -157,6 +157,11 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir, ec);
   bool ok = true;
   ok &= report(drawTopDownMap(tunnel(), (dir / "map_tunnel.png").string()), (dir / "map_tunnel.png").string());
+  // The tunnel as a planner sees it: what was not observed is unknown, rock included.
+  TopDownMap seen = tunnel();
+  seen.title = "tunnel as seen by the planner (fake data)";
+  for (std::uint8_t& c : seen.raster->cells) c = c == cell::kObserved ? cell::kFree : cell::kUnknown;
+  ok &= report(drawTopDownMap(seen, (dir / "map_tunnel_seen.png").string()), (dir / "map_tunnel_seen.png").string());
   ok &= report(drawTopDownMap(corridor(), (dir / "map_corridor.png").string()), (dir / "map_corridor.png").string());
   ok &= report(drawTopDownMap(shaft(), (dir / "map_shaft.png").string()), (dir / "map_shaft.png").string());
 
