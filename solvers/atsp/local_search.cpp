@@ -27,7 +27,8 @@ class Rng {
   std::uint64_t s_;
 };
 
-constexpr int kCandidates = 8;
+constexpr int kCandidates = 8;  // candidate successors and predecessors per node
+constexpr int kKickWindow = 50; // longest segment a kick moves
 
 /// Array tour with positions; all moves keep orientation (no reversal).
 class Search {
@@ -80,7 +81,7 @@ class Search {
 
   /// Random segment swap A B C -> A C B with |B|, |C| <= a window (a local double-bridge).
   void kick(Rng& rng) {
-    const int window = std::max(1, std::min(50, (n_ - 1) / 3));
+    const int window = std::max(1, std::min(kKickWindow, (n_ - 1) / 3));
     const int p = rng.below(n_);
     const int lb = 1 + rng.below(window);
     const int lc = 1 + rng.below(window);
@@ -146,22 +147,37 @@ class Search {
         const int d1 = succ(d);
         const Cost gain = g1 + wb + arc(d, d1) - arc(d, a1) - arc(b0, d1);
         if (gain <= 0) continue;
-        // B = a1..b0, C = b..d, X = d1..a  ->  X C B; swap the cheapest adjacent pair.
-        const int len_b = off(a, b0);
-        const int len_c = off(a, d) - ob + 1;
-        const int len_x = n_ - len_b - len_c;
-        if (len_b + len_c <= len_c + len_x && len_b + len_c <= len_x + len_b)
-          swapAdjacent(pos_[a1], len_b, len_c);
-        else if (len_c + len_x <= len_x + len_b)
-          swapAdjacent(pos_[b], len_c, len_x);
-        else
-          swapAdjacent(pos_[d1], len_x, len_b);
-        cost_ -= gain;
-        for (int x : {a1, b0, b, d, d1}) push(x);
+        applyMove(a, a1, b0, b, d, d1, gain);
+        return true;
+      }
+      // The same move reached through its third new arc b- -> d+ (d+ a candidate successor of b-).
+      for (int id = 0; id < k_; ++id) {
+        const int d1 = out_[static_cast<std::size_t>(b0) * k_ + id];
+        const int od1 = off(a, d1);
+        if (d1 != a && od1 <= ob) continue;  // d = pred(d+) must lie in b .. pred(a)
+        const int d = pred(d1);
+        const Cost gain = g1 + wb + arc(d, d1) - arc(d, a1) - arc(b0, d1);
+        if (gain <= 0) continue;
+        applyMove(a, a1, b0, b, d, d1, gain);
         return true;
       }
     }
     return false;
+  }
+
+  /// B = a1..b0, C = b..d, X = d1..a  ->  X C B (new arcs a -> b, d -> a1, b0 -> d1).
+  void applyMove(int a, int a1, int b0, int b, int d, int d1, Cost gain) {
+    const int len_b = off(a, b0);
+    const int len_c = off(a, d) - off(a, b) + 1;
+    const int len_x = n_ - len_b - len_c;
+    if (len_b + len_c <= len_c + len_x && len_b + len_c <= len_x + len_b)
+      swapAdjacent(pos_[a1], len_b, len_c);
+    else if (len_c + len_x <= len_x + len_b)
+      swapAdjacent(pos_[b], len_c, len_x);
+    else
+      swapAdjacent(pos_[d1], len_x, len_b);
+    cost_ -= gain;
+    for (int x : {a1, b0, b, d, d1}) push(x);
   }
 
   /// Cyclic positions [p, p+lp) and [p+lp, p+lp+lq) swap places.
@@ -190,7 +206,7 @@ class Search {
 
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
-std::uint64_t defaultKicks(std::size_t n) { return 50 + 30 * static_cast<std::uint64_t>(n); }
+std::uint64_t defaultKicks(std::size_t n) { return n <= 12 ? 4 * static_cast<std::uint64_t>(n) : 3000; }
 
 namespace detail {
 
@@ -216,9 +232,15 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
   search.optimise();
   std::vector<int> saved = search.tour();
   Cost saved_cost = search.cost();
+  std::vector<int> best = saved;
+  Cost best_cost = saved_cost;
   const std::uint64_t limit = options.max_kicks > 0 ? options.max_kicks : defaultKicks(w.n);
+  // After 2n kicks without improvement the run restarts from a nearest-neighbour tour of a random node
+  // (measured on TSPLIB: restarts, not more kicks, are what escapes the deep basins of ftv33 and ftv38).
+  const std::uint64_t stall_limit = 2 * static_cast<std::uint64_t>(w.n);
+  std::uint64_t stall = 0;
   Rng rng(options.seed ^ 0x5DEECE66DULL);
-  while (saved_cost > lower_bound) {
+  while (best_cost > lower_bound) {
     if (*kicks >= limit) {
       *stop = StopReason::KickLimit;
       break;
@@ -228,17 +250,28 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
       break;
     }
     ++*kicks;
-    search.kick(rng);
+    if (++stall > stall_limit) {
+      stall = 0;
+      search.setTour(search.nearestNeighbour(rng.below(n)));
+      search.pushAll();
+    } else {
+      search.kick(rng);
+    }
     search.optimise();
-    if (search.cost() <= saved_cost) {  // accept equal: walks plateaus
+    if (search.cost() <= saved_cost || stall == 0) {  // accept equal: walks plateaus
+      if (search.cost() < saved_cost) stall = 0;
       saved = search.tour();
       saved_cost = search.cost();
+      if (saved_cost < best_cost) {
+        best = saved;
+        best_cost = saved_cost;
+      }
     } else {
       search.setTour(saved);
     }
   }
-  *cost = saved_cost;
-  return {saved.begin(), saved.end()};
+  *cost = best_cost;
+  return {best.begin(), best.end()};
 }
 
 }  // namespace detail
