@@ -1,0 +1,50 @@
+#pragma once
+// Solid shapes a world is made of, in the world frame, metres.
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "core/frame.h"
+
+namespace omnitopo::sim {
+
+/// An axis-aligned box [min, max] (world frame, metres).
+struct Box {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+};
+
+/// A vertical cylinder: disc of `radius` around `center` (x, y), from z_min to z_max (metres).
+struct Cylinder {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  double z_min = 0.0;
+  double z_max = 0.0;
+};
+
+/// A vertical slab around the segment a-b (x, y) with rounded ends: the points within half_width of the
+/// segment in x-y, from z_min to z_max. Used for corridors carved into solid rock.
+struct Passage {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
+  double half_width = 0.0;
+  double z_min = 0.0;
+  double z_max = 0.0;
+};
+
+/// A triangle of a surface mesh (world frame after the map transform, metres).
+struct Triangle {
+  std::array<Point3f, 3> v{Point3f::Zero(), Point3f::Zero(), Point3f::Zero()};
+};
+
+/// Euclidean distance from p to the box (0 inside).
+double distanceToBox(const Vec3& p, const Box& box);
+/// Euclidean distance from p to the solid cylinder (0 inside).
+double distanceToCylinder(const Vec3& p, const Cylinder& cyl);
+/// Signed clearance of p inside the passage: distance to its boundary, negative outside.
+double clearanceInPassage(const Vec3& p, const Passage& passage);
+/// Euclidean distance from p to the triangle (as a closed surface patch).
+double distanceToTriangle(const Vec3& p, const Triangle& tri);
+
+}  // namespace omnitopo::sim
