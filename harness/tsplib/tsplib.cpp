@@ -199,8 +199,11 @@ Result<Instance> parse(std::string_view text, std::string_view source) {
       return Error{"unknown keyword '" + std::string(key) + "'", at(line.number)};
     }
   }
-  if (!dimension) return Error{"DIMENSION: missing", at(lines.size())};
-  if (!have_section) return Error{"EDGE_WEIGHT_SECTION: missing", at(lines.size())};
+  std::size_t last_line = 1;  // missing fields are reported at the end of the text
+  for (const Line& l : lines)
+    if (!trim(l.text).empty()) last_line = l.number;
+  if (!dimension) return Error{"DIMENSION: missing", at(last_line)};
+  if (!have_section) return Error{"EDGE_WEIGHT_SECTION: missing", at(last_line)};
   const std::size_t n = *dimension;
   const auto cells = cellOrder(format, n);
   if (values.size() < cells.size())
