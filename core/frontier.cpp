@@ -81,8 +81,8 @@ std::vector<Interval> splitIntervals(const std::vector<Interval>& intervals, int
   std::vector<Interval> out;
   for (const Interval& iv : intervals) {
     const int w = intervalWidth(iv, n);
-    const int parts = std::max(1, static_cast<int>(std::ceil(w * width_deg / cfg.max_interval_deg - 1e-9)));
-    const int effective = std::min(parts, w);
+    const int max_sectors = std::max(1, static_cast<int>(std::floor(cfg.max_interval_deg / width_deg + 1e-9)));
+    const int effective = (w + max_sectors - 1) / max_sectors;
     int start = iv.left;
     for (int p = 0; p < effective; ++p) {
       const int len = w / effective + (p < w % effective ? 1 : 0);
@@ -111,9 +111,10 @@ double obstacleClearance(const Descriptor& D, const SectorGeometry& g, double px
 }
 
 namespace {
-// FRONT-7: the nearest acceptable position to the midpoint: bearings tried in order 0, +s, -s, +2s, ... and
-// for each, ranges from the midpoint's inward. Accepted: clearance ≥ cfg.clearance from every obstacle arc, and
-// a clear corridor from the node.
+// FRONT-7: the acceptable position nearest to the midpoint. For each bearing β0 + k·(θ/2), |k·θ/2| ≤ max_shift,
+// the corridor from the node stays clear up to a range found by bisection (clear is monotone in range); from
+// min(that range, |mid|) inward in steps, the first point with clearance is the bearing's best. The bearing
+// whose point lies nearest to the midpoint wins; ties go to the smaller shift, then to the positive one.
 std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const SectorGeometry& g,
                                                   const Eigen::Vector2d& mid, double height,
                                                   const FrontierConfig& cfg, const VisibilityConfig& vis) {
@@ -124,17 +125,36 @@ std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const Sec
   const int shifts = static_cast<int>(std::floor(cfg.max_shift_deg * kDeg / shift_step + 1e-9));
   VisibilityConfig corridor = vis;
   corridor.rule = SightRule::Corridor;
-  for (int s = 0; s <= 2 * shifts; ++s) {
-    const double beta = beta0 + (s == 0 ? 0.0 : (s % 2 == 1 ? 1.0 : -1.0) * ((s + 1) / 2) * shift_step);
-    const double c = std::cos(beta), si = std::sin(beta);
-    for (double rho = rho0; rho >= cfg.min_distance; rho -= cfg.step) {
-      const double px = rho * c, py = rho * si;
-      if (obstacleClearance(D, g, px, py) < cfg.clearance) continue;
-      if (sightLine(D, g, Vec3::Zero(), Vec3(px, py, 0.0), height, corridor) != Sight::Clear) continue;
-      return Eigen::Vector2d(px, py);
+  auto clearTo = [&](double c, double s, double rho) {
+    return sightLine(D, g, Vec3::Zero(), Vec3(rho * c, rho * s, 0.0), height, corridor) == Sight::Clear;
+  };
+  std::optional<Eigen::Vector2d> best;
+  double best_err = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 2 * shifts; ++k) {
+    const double beta = beta0 + (k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * ((k + 1) / 2) * shift_step);
+    const double c = std::cos(beta), s = std::sin(beta);
+    double reach = rho0;
+    if (!clearTo(c, s, reach)) {
+      if (!clearTo(c, s, cfg.min_distance)) continue;
+      double lo = cfg.min_distance, hi = rho0;
+      while (hi - lo > 0.5 * cfg.step) {
+        const double m = 0.5 * (lo + hi);
+        (clearTo(c, s, m) ? lo : hi) = m;
+      }
+      reach = lo;
     }
+    for (double rho = reach; rho >= cfg.min_distance; rho -= cfg.step) {
+      const Eigen::Vector2d p(rho * c, rho * s);
+      const double err = (p - mid).norm();
+      if (err >= best_err) break;  // further inward only moves away from the midpoint
+      if (obstacleClearance(D, g, p.x(), p.y()) < cfg.clearance) continue;
+      best = p;
+      best_err = err;
+      break;
+    }
+    if (best && best_err < 0.5 * cfg.step) break;  // the midpoint itself is acceptable
   }
-  return std::nullopt;
+  return best;
 }
 }  // namespace
 

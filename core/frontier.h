@@ -71,7 +71,8 @@ struct CandidateSet {
 /// FRONT-1..FRONT-3: the traversable intervals of D, unsplit, sorted by (left, kind).
 std::vector<Interval> traversableIntervals(const Descriptor& D, const FrontierConfig& cfg);
 
-/// FRONT-4: intervals wider than max_interval_deg split into the fewest equal parts (widths differ by ≤ 1).
+/// FRONT-4: intervals wider than max_interval_deg split into the fewest near-equal parts (widths differ by ≤ 1)
+/// none wider than max_interval_deg; a part is never narrower than one sector.
 std::vector<Interval> splitIntervals(const std::vector<Interval>& intervals, int n, const FrontierConfig& cfg);
 
 /// FRONT-6: the paper's eq. 2-3 midpoint of an interval's boundary points, relative to the node (C frame, z = 0).
