@@ -1,0 +1,3 @@
+# bench_atsp: prints the ATSP table (TSPLIB: exact and heuristic; random instances: heuristic and solve()).
+add_executable(bench_atsp bench_atsp.cpp)
+target_link_libraries(bench_atsp PRIVATE omnitopo_atsp omnitopo_tsplib omnitopo_options)

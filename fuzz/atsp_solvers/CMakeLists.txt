@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(atsp_solvers omnitopo_atsp)

@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(tsplib omnitopo_tsplib omnitopo_atsp)
