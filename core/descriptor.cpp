@@ -72,6 +72,7 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
     return Error{"attitude is not a rotation (finite, orthonormal, det +1)", "frame.T_W_B"};
 
   const int n = cfg.sectorCount();
+  OMNITOPO_ENSURES("DESC-7", n >= 1 && std::abs(n * cfg.sector_deg - 360.0) <= 1e-6);
   const sector_math::FastSector fast(n);
   const double half_h = 0.5 * cfg.height;
   const double d_max_sq = cfg.d_max * cfg.d_max;
@@ -102,6 +103,9 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
     const int j = fast.sector(p.x(), p.y());
 #ifdef OMNITOPO_CHECKED
     OMNITOPO_ENSURES("DESC-2", j == sector_math::exactSector(p.x(), p.y(), n));
+    OMNITOPO_ENSURES("DESC-4", p.allFinite() && std::abs(p.z()) < half_h && p.squaredNorm() < d_max_sq &&
+                                   r_sq > min_sq && r_sq > 0.0);
+    OMNITOPO_ENSURES("DESC-6", (p - R_W_B * p_B.cast<double>()).norm() <= 1e-9 * (1.0 + p.norm()));
 #endif
     double& m = min_sq_range[static_cast<std::size_t>(j)];
     if (r_sq < m) m = r_sq;

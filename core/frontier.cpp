@@ -73,6 +73,18 @@ std::vector<Interval> traversableIntervals(const Descriptor& D, const FrontierCo
   std::sort(out.begin(), out.end(), [](const Interval& a, const Interval& b) {
     return a.left != b.left ? a.left < b.left : a.kind < b.kind;
   });
+#ifdef OMNITOPO_CHECKED
+  for (const Interval& iv : out) {
+    if (iv.kind == IntervalKind::Empty) {
+      OMNITOPO_ENSURES("FRONT-1", intervalWidth(iv, n) * width_deg > cfg.phi_d_deg);
+      for (int k = 0; k < intervalWidth(iv, n); ++k) OMNITOPO_ENSURES("FRONT-1", D.isEmptySector((iv.left + k) % n));
+    } else {
+      OMNITOPO_ENSURES("FRONT-2", iv.right == (iv.left + 1) % n &&
+                                      std::abs(static_cast<double>(D[iv.left]) - D[iv.right]) > cfg.tau_d);
+    }
+  }
+#endif
+  OMNITOPO_ENSURES("FRONT-3", anchor >= 0 || (out.size() == 1 && intervalWidth(out[0], n) == n));
   return out;
 }
 
@@ -91,6 +103,15 @@ std::vector<Interval> splitIntervals(const std::vector<Interval>& intervals, int
     }
   }
   OMNITOPO_ENSURES("FRONT-4", out.size() >= intervals.size());
+#ifdef OMNITOPO_CHECKED
+  int in = 0, parts_width = 0;
+  for (const Interval& iv : intervals) in += intervalWidth(iv, n);
+  for (const Interval& iv : out) {
+    parts_width += intervalWidth(iv, n);
+    OMNITOPO_ENSURES("FRONT-4", intervalWidth(iv, n) == 1 || intervalWidth(iv, n) * width_deg <= cfg.max_interval_deg + 1e-9);
+  }
+  OMNITOPO_ENSURES("FRONT-4", in == parts_width);
+#endif
   return out;
 }
 
@@ -162,6 +183,9 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, co
                                 std::optional<double> prev_heading_rad, double height, const FrontierConfig& cfg,
                                 const VisibilityConfig& vis) {
   OMNITOPO_EXPECTS("FRONT-1", !D.empty() && g.size() == D.size() && node_W.allFinite());
+#ifdef OMNITOPO_CHECKED
+  OMNITOPO_EXPECTS("FRONT-9", cfg.validate().ok() && vis.validate().ok());
+#endif
   const int n = D.size();
   CandidateSet out;
   out.intervals = splitIntervals(traversableIntervals(D, cfg), n, cfg);
@@ -193,6 +217,21 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, co
     }
     out.candidates.push_back({iv, pos});
   }
+#ifdef OMNITOPO_CHECKED
+  VisibilityConfig corridor = vis;
+  corridor.rule = SightRule::Corridor;
+  for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+    const Vec3& p = out.candidates[i].position_W;
+    OMNITOPO_ENSURES("FRONT-6", p.z() == node_W.z());
+    const double px = p.x() - node_W.x(), py = p.y() - node_W.y();
+    if (cfg.placement == Placement::Clearance) {
+      OMNITOPO_ENSURES("FRONT-7", obstacleClearance(D, g, px, py) >= cfg.clearance);
+      OMNITOPO_ENSURES("FRONT-7", sightLine(D, g, Vec3::Zero(), Vec3(px, py, 0.0), height, corridor) == Sight::Clear);
+    }
+    for (std::size_t k = 0; k < i; ++k)
+      OMNITOPO_ENSURES("FRONT-8", (out.candidates[k].position_W - p).head<2>().norm() >= cfg.merge_distance);
+  }
+#endif
   OMNITOPO_ENSURES("FRONT-5", !heading_sector || std::none_of(out.candidates.begin(), out.candidates.end(),
                                                               [&](const Candidate& c) {
                                                                 return intervalContains(c.interval,

@@ -106,9 +106,10 @@ void TopoGraph::refreshEdgeCosts(Node& n) {
 }
 
 Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor& D) {
-  if (start_.valid()) return Error{"the start node exists already", "graph.start"};
-  if (Status s = checkPosition(position_W, "start"); !s) return s.error();
-  if (Status s = checkDescriptor(D, "start"); !s) return s.error();
+  const Shape before = shape();
+  if (start_.valid()) return refuse(before, Error{"the start node exists already", "graph.start"});
+  if (Status s = checkPosition(position_W, "start"); !s) return refuse(before, s.error());
+  if (Status s = checkDescriptor(D, "start"); !s) return refuse(before, s.error());
   const NodeId id = newNode(NodeType::Waypoint, position_W, NodeId{});
   nodes_[id.value].descriptor = D;
   start_ = id;
@@ -121,11 +122,12 @@ Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor
 }
 
 Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const Descriptor& D) {
+  const Shape before = shape();
   Node* n = live(id);
-  if (!n) return Error{"no such node (never added, or removed)", idText(id)};
-  if (n->type != NodeType::Frontier) return Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)};
-  if (Status s = checkPosition(position_W, "visit position"); !s) return s.error();
-  if (Status s = checkDescriptor(D, "visit descriptor"); !s) return s.error();
+  if (!n) return refuse(before, Error{"no such node (never added, or removed)", idText(id)});
+  if (n->type != NodeType::Frontier) return refuse(before, Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)});
+  if (Status s = checkPosition(position_W, "visit position"); !s) return refuse(before, s.error());
+  if (Status s = checkDescriptor(D, "visit descriptor"); !s) return refuse(before, s.error());
 
   index_.erase(id, n->position_W);
   n->position_W = position_W;
@@ -216,10 +218,11 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
 }
 
 Result<NodeId> TopoGraph::addFrontier(const Vec3& position_W, NodeId parent) {
+  const Shape before = shape();
   const Node* p = find(parent);
-  if (!p) return Error{"parent does not exist (never added, or removed)", idText(parent)};
-  if (p->type != NodeType::Waypoint) return Error{"parent must be a WAYPOINT", idText(parent)};
-  if (Status s = checkPosition(position_W, "frontier position"); !s) return s.error();
+  if (!p) return refuse(before, Error{"parent does not exist (never added, or removed)", idText(parent)});
+  if (p->type != NodeType::Waypoint) return refuse(before, Error{"parent must be a WAYPOINT", idText(parent)});
+  if (Status s = checkPosition(position_W, "frontier position"); !s) return refuse(before, s.error());
   const NodeId id = newNode(NodeType::Frontier, position_W, parent);
   addEdge(parent, id);
   afterMutation();
@@ -227,22 +230,24 @@ Result<NodeId> TopoGraph::addFrontier(const Vec3& position_W, NodeId parent) {
 }
 
 Status TopoGraph::connect(NodeId a, NodeId b) {
+  const Shape before = shape();
   const Node* na = find(a);
   const Node* nb = find(b);
-  if (!na) return Error{"no such node (never added, or removed)", idText(a)};
-  if (!nb) return Error{"no such node (never added, or removed)", idText(b)};
-  if (a == b) return Error{"an edge needs two distinct nodes", idText(a)};
+  if (!na) return refuse(before, Error{"no such node (never added, or removed)", idText(a)});
+  if (!nb) return refuse(before, Error{"no such node (never added, or removed)", idText(b)});
+  if (a == b) return refuse(before, Error{"an edge needs two distinct nodes", idText(a)});
   if (std::any_of(na->adjacent.begin(), na->adjacent.end(), [&](const Edge& e) { return e.to == b; }))
-    return Error{"already joined to " + idText(b), idText(a)};
+    return refuse(before, Error{"already joined to " + idText(b), idText(a)});
   addEdge(a, b);
   afterMutation();
   return Ok{};
 }
 
 Status TopoGraph::removeFrontier(NodeId id) {
+  const Shape before = shape();
   Node* n = live(id);
-  if (!n) return Error{"no such node (never added, or removed)", idText(id)};
-  if (n->type != NodeType::Frontier) return Error{"only FRONTIER nodes can be removed", idText(id)};
+  if (!n) return refuse(before, Error{"no such node (never added, or removed)", idText(id)});
+  if (n->type != NodeType::Frontier) return refuse(before, Error{"only FRONTIER nodes can be removed", idText(id)});
   for (const Edge& e : n->adjacent) {
     Node& other = nodes_[e.to.value];
     other.adjacent.erase(std::remove_if(other.adjacent.begin(), other.adjacent.end(),
@@ -268,6 +273,12 @@ Result<TargetCheck> TopoGraph::checkTarget(NodeId target, const Vec3& position_W
   if (Status s = checkPosition(position_W, "check position"); !s) return s.error();
   if (Status s = checkDescriptor(D, "check descriptor"); !s) return s.error();
   const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, cfg_.visibility);
+  // An invalid target has a real return nearer than the target plus the corridor's half-width.
+  const double r = (t->position_W - position_W).head<2>().norm();
+  OMNITOPO_ENSURES("VIS-4", sight != Sight::BlockedByObstacle ||
+                                std::any_of(D.ranges().begin(), D.ranges().end(), [&](float d) {
+                                  return d < D.dMax() && d < r + cfg_.visibility.corridor_half_width + 1e-9;
+                                }));
   return sight == Sight::BlockedByObstacle ? TargetCheck::Invalid : TargetCheck::Valid;
 }
 
@@ -302,6 +313,15 @@ bool TopoGraph::operator==(const TopoGraph& o) const {
   return nodes_ == o.nodes_ && alive_ == o.alive_ && index_ == o.index_ && start_ == o.start_ &&
          last_waypoint_ == o.last_waypoint_ && waypoints_ == o.waypoints_ && frontiers_ == o.frontiers_ &&
          edges_ == o.edges_ && removed_ == o.removed_;
+}
+
+TopoGraph::Shape TopoGraph::shape() const {
+  return {nodes_.size(), waypoints_, frontiers_, edges_, removed_, index_.size(), start_};
+}
+
+Error TopoGraph::refuse(const Shape& before, Error error) const {
+  OMNITOPO_ENSURES("GRAPH-10", shape() == before);
+  return error;
 }
 
 void TopoGraph::afterMutation() const {

@@ -137,6 +137,14 @@ class TopoGraph {
   void refreshEdgeCosts(Node& n);
   void grow(Node& waypoint, VisitReport& report);
   void afterMutation() const;
+  // GRAPH-10: the counts an error path must leave as they were.
+  struct Shape {
+    std::size_t ids, waypoints, frontiers, edges, removed, indexed;
+    NodeId start;
+    bool operator==(const Shape&) const = default;
+  };
+  Shape shape() const;
+  Error refuse(const Shape& before, Error error) const;
 
   GraphConfig cfg_;
   SectorGeometry geometry_;

@@ -84,7 +84,7 @@ Sight windowRule(const Descriptor& D, double dx, double dy, double r, const Visi
 Sight corridorRule(const Descriptor& D, const SectorGeometry& g, double dx, double dy, const VisibilityConfig& cfg) {
   bool unknown = false;
   for (int j = 0; j < D.size(); ++j) {
-    if (arcToSegmentDistance(g, j, D[j], dx, dy) < cfg.corridor_half_width) {
+    if (arcToSegmentDistance(g, j, D[j], dx, dy) <= cfg.corridor_half_width) {
       if (!D.isEmptySector(j)) return Sight::BlockedByObstacle;
       unknown = true;
     }
@@ -100,7 +100,10 @@ Sight sightLine(const Descriptor& D, const SectorGeometry& g, const Eigen::Vecto
   const double r = std::hypot(dx, dy);
   if (!(std::abs(target_W.z() - origin_W.z()) < 0.5 * height) || !(r < D.dMax())) return Sight::OutOfRange;
   if (r == 0.0) return Sight::Clear;
-  return cfg.rule == SightRule::Window ? windowRule(D, dx, dy, r, cfg) : corridorRule(D, g, dx, dy, cfg);
+  OMNITOPO_EXPECTS("VIS-5", cfg.corridor_half_width >= 0.0 && cfg.window_deg > 0.0 && cfg.window_deg < 360.0);
+  const Sight s = cfg.rule == SightRule::Window ? windowRule(D, dx, dy, r, cfg) : corridorRule(D, g, dx, dy, cfg);
+  OMNITOPO_ENSURES("VIS-3", s != Sight::Clear || D[sector_math::exactSector(dx, dy, D.size())] > r);
+  return s;
 }
 
 }  // namespace omnitopo

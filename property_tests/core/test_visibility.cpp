@@ -115,7 +115,7 @@ RC_GTEST_PROP(Visibility, corridorClearMeansSampledCorridorIsFree, ()) {
   for (int j = 0; j < n; ++j) {
     const double dist = sampledArcToSegment(n, j, D[j], tx, ty);
     if (std::abs(dist - cfg.corridor_half_width) < 1e-3) near_threshold = true;
-    if (dist < cfg.corridor_half_width) (D.isEmptySector(j) ? unknown : obstacle) = true;
+    if (dist <= cfg.corridor_half_width) (D.isEmptySector(j) ? unknown : obstacle) = true;
   }
   RC_PRE(!near_threshold);
   const Sight expected = obstacle ? Sight::BlockedByObstacle : unknown ? Sight::BlockedByUnknown : Sight::Clear;
