@@ -22,8 +22,9 @@ struct Range {
 Range overlapRange(const Vec3& a, const Vec3& b, const Vec3& origin, double res, const Cell& dims) {
   Range r;
   for (int k = 0; k < 3; ++k) {
-    const double lo = std::floor((a[k] - origin[k]) / res);
-    const double hi = std::ceil((b[k] - origin[k]) / res) - 1.0;
+    // The 1e-9 keeps a face that lies on a cell boundary from claiming the neighbouring cell through rounding.
+    const double lo = std::floor((a[k] - origin[k]) / res + 1e-9);
+    const double hi = std::ceil((b[k] - origin[k]) / res - 1e-9) - 1.0;
     r.lo[k] = static_cast<int>(std::clamp(lo, 0.0, static_cast<double>(dims[k])));
     r.hi[k] = static_cast<int>(std::clamp(hi, -1.0, static_cast<double>(dims[k] - 1)));
   }

@@ -1,0 +1,12 @@
+# Tests of harness/sim: loaders, ground truth, sensor, coverage, vehicle, built-in worlds.
+add_executable(sim_tests
+  builtin_worlds_test.cpp
+  coverage_test.cpp
+  ground_truth_test.cpp
+  map_readers_test.cpp
+  sensor_test.cpp
+  vehicle_test.cpp
+  world_yaml_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE omnitopo_sim rapidcheck rapidcheck_gtest GTest::gtest_main)
+gtest_discover_tests(sim_tests TEST_PREFIX "sim." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,180 @@
+// Tests of harness/sim/sensor.h: range limits, points on surfaces, body frame, determinism, noise level.
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "harness/sim/sensor.h"
+#include "property_tests/sim/test_util.h"
+
+namespace omnitopo::sim {
+namespace {
+
+/// A 6 x 6 x 3 m room with a pillar and a box, shared by the tests (built once).
+const GroundTruth& room() {
+  static const GroundTruth gt = [] {
+    World w = test::closedRoom(Vec3(6, 6, 3));
+    w.cylinders.push_back(Cylinder{{4.0, 2.0}, 0.3, 0.0, 3.0});
+    w.boxes.push_back(Box{Vec3(1.0, 4.0, 0.0), Vec3(2.0, 5.0, 1.5)});
+    return GroundTruth::build(w).value();
+  }();
+  return gt;
+}
+
+Eigen::Isometry3d randomPose() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Vec3(*rc::gen::inRange(50, 551) * 0.01, *rc::gen::inRange(50, 551) * 0.01, *rc::gen::inRange(50, 251) * 0.01);
+  const double yaw = *rc::gen::inRange(0, 360);
+  const double roll = *rc::gen::inRange(-30, 31);
+  T.linear() = (Eigen::AngleAxisd(yaw * M_PI / 180, Vec3::UnitZ()) * Eigen::AngleAxisd(roll * M_PI / 180, Vec3::UnitX()))
+                   .toRotationMatrix();
+  return T;
+}
+
+SensorConfig noiseFree() {
+  SensorConfig cfg;
+  cfg.noise = false;
+  return cfg;
+}
+
+// spec: SIM-5
+TEST(SimSensor, defaultsAreTheDocumentedOnes) {
+  const SensorConfig cfg;
+  EXPECT_TRUE(cfg.validate().ok());
+  EXPECT_EQ(rayDirections(cfg).size(), 180u * 61u);
+  EXPECT_EQ(cfg.d_max, 5.0);
+  EXPECT_EQ(cfg.rate_hz, 10.0);
+  EXPECT_TRUE(cfg.noise);
+  EXPECT_NEAR(cfg.range_noise_k * 9.0, 0.1, 0.002);  // sigma 0.1 m at 3 m
+  SensorConfig bad;
+  bad.azimuth_step_deg = 7.0;
+  EXPECT_EQ(bad.validate().error().where, "azimuth_step_deg");
+  bad = SensorConfig{};
+  bad.dropout_fraction = 1.5;
+  EXPECT_EQ(bad.validate().error().where, "dropout_fraction");
+  bad = SensorConfig{};
+  bad.d_min = 6.0;
+  EXPECT_EQ(bad.validate().error().where, "d_min");
+}
+
+// spec: SIM-5
+RC_GTEST_PROP(SimSensor, noPointBeyondDmaxOrInsideTheCutOff, ()) {
+  SensorConfig cfg;
+  cfg.d_max = *rc::gen::inRange(5, 60) * 0.1;
+  cfg.seed = *rc::gen::arbitrary<std::uint64_t>();
+  cfg.outlier_fraction = 0.05;
+  DepthSensor sensor(cfg);
+  const Frame f = sensor.capture(room(), randomPose(), 0.0);
+  RC_ASSERT(!f.points_B.empty());
+  for (const Point3f& p : f.points_B) {
+    RC_ASSERT(p.norm() <= cfg.d_max + 1e-5);
+    RC_ASSERT(p.norm() >= cfg.d_min - 1e-5);
+  }
+}
+
+// spec: SIM-5
+RC_GTEST_PROP(SimSensor, noiseFreePointsLieOnOccupiedCells, ()) {
+  const Eigen::Isometry3d T = randomPose();
+  if (!room().isSphereFree(T.translation(), 0.0)) RC_DISCARD("pose inside an obstacle");
+  DepthSensor sensor(noiseFree());
+  const Frame f = sensor.capture(room(), T, 0.0);
+  RC_ASSERT(f.T_W_B.isApprox(T));
+  for (const Point3f& p_B : f.points_B) {
+    const Vec3 p_W = T * p_B.cast<double>();
+    const Vec3 d_W = (p_W - T.translation()).normalized();
+    // The point is where the ray enters an occupied cell: on the surface of an occupied cube (to float
+    // precision), and the ray up to it is free.
+    RC_ASSERT(!room().isSphereFree(p_W, 1e-4));
+    RC_ASSERT(!room().castRay(T.translation(), d_W, std::max(0.0, (p_W - T.translation()).norm() - 1e-4)).hit);
+    (void)d_W;
+  }
+}
+
+// spec: SIM-5
+TEST(SimSensor, pointsAreInTheBodyFrame) {
+  // Yaw by a multiple of the azimuth step maps the ray set onto itself: the same world points come back,
+  // and in the body frame they are rotated the other way.
+  Eigen::Isometry3d T0 = Eigen::Isometry3d::Identity();
+  T0.translation() = Vec3(3.0, 3.0, 1.5);
+  Eigen::Isometry3d T1 = T0;
+  T1.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  DepthSensor s0(noiseFree()), s1(noiseFree());
+  const Frame f0 = s0.capture(room(), T0, 0.0);
+  const Frame f1 = s1.capture(room(), T1, 0.0);
+  ASSERT_EQ(f0.points_B.size(), f1.points_B.size());
+  // Ray (azimuth a, elevation e) of the yawed body sees what ray (a + 90 deg, e) of the unrotated body sees.
+  const std::size_t n_el = 61, shift = 45 * n_el;
+  std::size_t close = 0;
+  for (std::size_t i = 0; i < f1.points_B.size(); ++i) {
+    const Vec3 w1 = T1 * f1.points_B[i].cast<double>();
+    const Vec3 w0 = T0 * f0.points_B[(i + shift) % f0.points_B.size()].cast<double>();
+    close += (w1 - w0).norm() < 1e-3;
+  }
+  EXPECT_GT(close, f1.points_B.size() * 99 / 100);
+  // Rotating the body back: R^T (p_W - t) equals the reported point.
+  const Vec3 p_W = T1 * f1.points_B[0].cast<double>();
+  EXPECT_TRUE((T1.inverse() * p_W).isApprox(f1.points_B[0].cast<double>(), 1e-6));
+}
+
+// spec: SIM-5
+TEST(SimSensor, sameSeedSameFramesBitForBit) {
+  SensorConfig cfg;
+  cfg.odometry_noise = true;
+  cfg.seed = 42;
+  DepthSensor a(cfg), b(cfg);
+  cfg.seed = 43;
+  DepthSensor c(cfg);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  bool differs = false;
+  for (int i = 0; i < 5; ++i) {
+    T.translation() = Vec3(2.0 + 0.3 * i, 3.0, 1.5);
+    const Frame fa = a.capture(room(), T, 0.1 * i);
+    const Frame fb = b.capture(room(), T, 0.1 * i);
+    const Frame fc = c.capture(room(), T, 0.1 * i);
+    ASSERT_EQ(fa.points_B.size(), fb.points_B.size());
+    EXPECT_EQ(0, std::memcmp(fa.points_B.data(), fb.points_B.data(), fa.points_B.size() * sizeof(Point3f)));
+    EXPECT_TRUE(fa.T_W_B.matrix() == fb.T_W_B.matrix());
+    differs = differs || fa.points_B.size() != fc.points_B.size() ||
+              std::memcmp(fa.points_B.data(), fc.points_B.data(), fa.points_B.size() * sizeof(Point3f)) != 0;
+    EXPECT_FALSE(fa.T_W_B.isApprox(T, 1e-9));  // odometry noise is on
+  }
+  EXPECT_TRUE(differs);
+}
+
+// spec: SIM-5
+TEST(SimSensor, noiseLevelAndDropoutsAsConfigured) {
+  // Wall at x = 6: from x = 3 the horizontal ray along +x (azimuth 0, elevation 0) is 3 m long.
+  SensorConfig cfg;
+  cfg.outlier_fraction = 0.0;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Vec3(3.0, 3.05, 1.55);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  const int frames = 400;
+  DepthSensor s(cfg);
+  for (int i = 0; i < frames; ++i)
+    for (const Point3f& p : s.capture(room(), T, 0).points_B)
+      if (std::abs(p.y()) < 1e-6 && std::abs(p.z()) < 1e-6 && p.x() > 0) {
+        const double e = p.x() - 3.0;
+        sum += e;
+        sum2 += e * e;
+        ++n;
+      }
+  ASSERT_GT(n, frames * 9 / 10);
+  const double sigma = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  EXPECT_NEAR(sigma, cfg.range_noise_k * 9.0, 0.01);
+  EXPECT_NEAR(sum / n, 0.0, 0.01);
+  // Without range noise every ray of the closed room returns, except the dropouts.
+  cfg.range_noise_k = 0.0;
+  DepthSensor d(cfg);
+  const std::size_t rays = d.directionsB().size();
+  ASSERT_EQ(DepthSensor(noiseFree()).capture(room(), T, 0).points_B.size(), rays);
+  std::size_t points = 0;
+  for (int i = 0; i < 100; ++i) points += d.capture(room(), T, 0).points_B.size();
+  EXPECT_NEAR(1.0 - static_cast<double>(points) / (100.0 * static_cast<double>(rays)), cfg.dropout_fraction, 0.002);
+}
+
+}  // namespace
+}  // namespace omnitopo::sim

@@ -1,0 +1,48 @@
+#pragma once
+// Helpers for the simulator tests: temporary files, small worlds.
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "harness/sim/world.h"
+
+namespace omnitopo::sim::test {
+
+/// The shared worlds folder.
+inline std::string sharedWorld(const std::string& file) { return std::string(OMNITOPO_SHARED_DIR) + "/worlds/" + file; }
+
+/// A fresh temporary folder for one test.
+inline std::filesystem::path tempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("omnitopo_sim_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// Writes bytes to dir/file and returns the path.
+inline std::string writeFile(const std::filesystem::path& dir, const std::string& file, const std::string& bytes) {
+  const std::filesystem::path p = dir / file;
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p.string();
+}
+
+/// A closed box room: walls 0.2 m thick around [0, size] (floor and ceiling included), bounds = the inside.
+inline World closedRoom(const Vec3& size) {
+  World w;
+  w.name = "room";
+  w.bounds = Box{Vec3::Zero(), size};
+  w.start = 0.5 * size;
+  const double t = 0.2;
+  for (int k = 0; k < 3; ++k) {
+    Box lo{Vec3::Constant(-t), size + Vec3::Constant(t)};
+    Box hi = lo;
+    lo.max[k] = 0.0;
+    hi.min[k] = size[k];
+    w.boxes.push_back(lo);
+    w.boxes.push_back(hi);
+  }
+  return w;
+}
+
+}  // namespace omnitopo::sim::test
