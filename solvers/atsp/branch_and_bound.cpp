@@ -55,8 +55,12 @@ Result<Solution> solveBranchAndBound(const CostMatrix& c, const Mode& mode, cons
   Cost best_cost = 0;
   std::uint64_t kicks = 0;
   StopReason ls_stop = StopReason::Completed;
+  // A short warm start (10n kicks unless set): the search proves the rest, and the planner's n = 20-30
+  // case should not pay the full heuristic budget first.
+  Options warm = options;
+  if (warm.max_kicks == 0) warm.max_kicks = 10 * static_cast<std::uint64_t>(n);
   std::vector<std::size_t> best =
-      detail::iteratedLocalSearch(w, options, t0, root.ap.u, root.ap.v, root_lb, &best_cost, &kicks, &ls_stop);
+      detail::iteratedLocalSearch(w, warm, t0, root.ap.u, root.ap.v, root_lb, &best_cost, &kicks, &ls_stop);
 
   std::vector<Node> stack;
   std::vector<Cost> stack_lb;
