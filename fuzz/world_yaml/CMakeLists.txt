@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(world_yaml omnitopo_sim)
