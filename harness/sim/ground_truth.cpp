@@ -185,6 +185,7 @@ void GroundTruth::computeDistances() {
   const auto ny = static_cast<std::size_t>(dims_.y());
   const auto nz = static_cast<std::size_t>(dims_.z());
   const std::size_t n_max = std::max({nx, ny, nz});
+  const auto occupied_before = static_cast<std::size_t>(std::count(dist_.begin(), dist_.end(), kOccupied));
   std::vector<double> f(n_max), z(n_max + 1);
   std::vector<int> v(n_max);
   // x: 1D distance to the nearest occupied cell by two sweeps, squared and capped.
@@ -213,6 +214,8 @@ void GroundTruth::computeDistances() {
       std::uint8_t* base = dist_.data() + x + y * nx;
       distanceTransform1d(base, nz, static_cast<std::ptrdiff_t>(nx * ny), f, v, z, base);
     }
+  // A value is 0 exactly at the occupied cells: the transform moves no obstacle.
+  OMNITOPO_ENSURES("SIM-8", static_cast<std::size_t>(std::count(dist_.begin(), dist_.end(), kOccupied)) == occupied_before);
 }
 
 double GroundTruth::distance(const Vec3& p) const noexcept {

@@ -50,8 +50,14 @@ RC_GTEST_PROP(SimVehicle, everySampleBeforeTheCollisionIsFree, ()) {
     RC_ASSERT(fine_collision);
     RC_ASSERT(!gt.isSphereFree(c.first_collision, r));
   }
-  // Sampling at half the resolution misses at most a graze shallower than the sample spacing.
-  if (fine_collision && !c.collision) RC_ASSERT(r > 0.0 || len > 0.0);
+  // Sampling at half the resolution misses at most a graze: a fine sample that is not free even for the
+  // radius r - resolution/4 has a sample within resolution/4 whose full sphere is not free.
+  const double shrunk = r - 0.25 * gt.resolution();
+  if (shrunk > 0.0) {
+    bool deep = false;
+    for (int i = 0; i <= n && !deep; ++i) deep = !gt.isSphereFree(a + (n ? double(i) / n : 1.0) * (b - a), shrunk);
+    if (deep) RC_ASSERT(c.collision);
+  }
 }
 
 // spec: SIM-4
