@@ -20,8 +20,8 @@ Status DescriptorConfig::validate() const {
   if (n > 1e5) return Error{"more than 100000 sectors", "descriptor.sector_deg"};
   if (!std::isfinite(height) || height <= 0.0)
     return Error{"must be finite and positive, got " + std::to_string(height), "descriptor.height"};
-  if (!std::isfinite(d_max) || d_max <= 0.0 || d_max > 1e4)
-    return Error{"must be finite, positive and at most 10 km, got " + std::to_string(d_max), "descriptor.d_max"};
+  if (!std::isfinite(d_max) || d_max < 0.01 || d_max > 1e4)
+    return Error{"must be in [0.01, 10000] metres, got " + std::to_string(d_max), "descriptor.d_max"};
   if (!std::isfinite(min_range) || min_range < 0.0 || min_range >= d_max)
     return Error{"must be in [0, d_max), got " + std::to_string(min_range), "descriptor.min_range"};
   return Ok{};
@@ -76,7 +76,7 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
   const sector_math::FastSector fast(n);
   const double half_h = 0.5 * cfg.height;
   const double d_max_sq = cfg.d_max * cfg.d_max;
-  const double min_sq = cfg.min_range * cfg.min_range;
+  const double min_sq = std::max(cfg.min_range, kMinBearingRange) * std::max(cfg.min_range, kMinBearingRange);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> min_sq_range(static_cast<std::size_t>(n), kInf);
 
@@ -96,7 +96,7 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
       ++st.out_of_range;
       continue;
     }
-    if (!(r_sq > min_sq) || r_sq == 0.0) {
+    if (!(r_sq > min_sq)) {
       ++st.too_close;
       continue;
     }
@@ -104,7 +104,7 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
 #ifdef OMNITOPO_CHECKED
     OMNITOPO_ENSURES("DESC-2", j == sector_math::exactSector(p.x(), p.y(), n));
     OMNITOPO_ENSURES("DESC-4", p.allFinite() && std::abs(p.z()) < half_h && p.squaredNorm() < d_max_sq &&
-                                   r_sq > min_sq && r_sq > 0.0);
+                                   r_sq > min_sq);
     OMNITOPO_ENSURES("DESC-6", (p - R_W_B * p_B.cast<double>()).norm() <= 1e-9 * (1.0 + p.norm()));
 #endif
     double& m = min_sq_range[static_cast<std::size_t>(j)];

@@ -11,11 +11,14 @@
 
 namespace omnitopo {
 
+/// Points nearer than this horizontally (metres) have no usable bearing, whatever min_range says (DESC-4).
+inline constexpr double kMinBearingRange = 1e-6;
+
 /// Parameters of the descriptor; validate() before use.
 struct DescriptorConfig {
   double sector_deg = 2.0;  ///< θ, degrees per sector; must divide 360 (n = 360/θ sectors)
   double height = 0.6;      ///< h, metres: points with |p_z| < h/2 in C are kept
-  double d_max = 5.0;       ///< metres: points with ‖p‖ < d_max are kept; empty sectors hold d_max
+  double d_max = 5.0;       ///< metres, in [0.01, 10^4]: points with ‖p‖ < d_max are kept; empty sectors hold it
   double min_range = 0.01;  ///< metres: points with horizontal range ≤ this have no usable bearing (DESC-4)
 
   /// The number of sectors n = 360/θ; meaningful only when validate() succeeds.

@@ -169,6 +169,8 @@ std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const Sec
       const double err = (p - mid).norm();
       if (err >= best_err) break;  // further inward only moves away from the midpoint
       if (obstacleClearance(D, g, p.x(), p.y()) < cfg.clearance) continue;
+      // Clear is monotone in range up to rounding at the corridor's edge: confirm the point itself.
+      if (rho != reach && !clearTo(c, s, rho)) continue;
       best = p;
       best_err = err;
       break;
@@ -215,7 +217,7 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, co
       ++out.merged;
       continue;
     }
-    out.candidates.push_back({iv, pos});
+    out.candidates.push_back({iv, p, pos});
   }
 #ifdef OMNITOPO_CHECKED
   VisibilityConfig corridor = vis;
@@ -223,7 +225,7 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, co
   for (std::size_t i = 0; i < out.candidates.size(); ++i) {
     const Vec3& p = out.candidates[i].position_W;
     OMNITOPO_ENSURES("FRONT-6", p.z() == node_W.z());
-    const double px = p.x() - node_W.x(), py = p.y() - node_W.y();
+    const double px = out.candidates[i].offset_C.x(), py = out.candidates[i].offset_C.y();
     if (cfg.placement == Placement::Clearance) {
       OMNITOPO_ENSURES("FRONT-7", obstacleClearance(D, g, px, py) >= cfg.clearance);
       OMNITOPO_ENSURES("FRONT-7", sightLine(D, g, Vec3::Zero(), Vec3(px, py, 0.0), height, corridor) == Sight::Clear);

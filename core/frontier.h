@@ -56,7 +56,8 @@ struct FrontierConfig {
 /// One candidate frontier: its interval and its position (world frame, at the node's height).
 struct Candidate {
   Interval interval;
-  Vec3 position_W;
+  Eigen::Vector2d offset_C;  ///< horizontal offset from the node, C frame (what placement computed)
+  Vec3 position_W;           ///< node + offset, at the node's height
 };
 
 /// Candidates and the count of everything dropped on the way.

@@ -24,7 +24,8 @@ inline std::vector<float> naiveRanges(const std::vector<Point3f>& points_B, cons
       if (!(std::abs(p.z()) < cfg.height / 2)) continue;
       const double r2 = p.x() * p.x() + p.y() * p.y();
       if (!(r2 + p.z() * p.z() < cfg.d_max * cfg.d_max)) continue;
-      if (!(r2 > cfg.min_range * cfg.min_range) || r2 == 0.0) continue;
+      const double min_r = std::max(cfg.min_range, kMinBearingRange);
+      if (!(r2 > min_r * min_r)) continue;
       double a = std::atan2(p.y(), p.x());
       if (a < 0) a += 2 * std::numbers::pi;
       int s = static_cast<int>(std::floor(a / w));

@@ -171,11 +171,12 @@ RC_GTEST_PROP(Frontier, clearancePlacementIsFreeReachableAndMerged, ()) {
   const Vec3 node(1, -2, 1);
   const auto out = frontierCandidates(D, g, node, std::nullopt, 0.6, cfg, vis);
   for (std::size_t i = 0; i < out.candidates.size(); ++i) {
-    const Vec3 rel = out.candidates[i].position_W - node;
-    RC_ASSERT(rel.z() == 0.0);
-    RC_ASSERT(rel.head<2>().norm() >= cfg.min_distance - 1e-9);
+    const Eigen::Vector2d rel = out.candidates[i].offset_C;
+    RC_ASSERT(out.candidates[i].position_W.z() == node.z());
+    RC_ASSERT((out.candidates[i].position_W.head<2>() - node.head<2>() - rel).norm() < 1e-12);
+    RC_ASSERT(rel.norm() >= cfg.min_distance - 1e-9);
     RC_ASSERT(obstacleClearance(D, g, rel.x(), rel.y()) >= cfg.clearance);
-    RC_ASSERT(sightLine(D, g, node, out.candidates[i].position_W, 0.6, vis) == Sight::Clear);
+    RC_ASSERT(sightLine(D, g, Vec3::Zero(), Vec3(rel.x(), rel.y(), 0), 0.6, vis) == Sight::Clear);
     for (std::size_t k = 0; k < i; ++k)
       RC_ASSERT((out.candidates[k].position_W - out.candidates[i].position_W).head<2>().norm() >= cfg.merge_distance);
   }

@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(descriptor omnitopo_core)

@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(frontier omnitopo_core)

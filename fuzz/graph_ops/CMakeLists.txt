@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(graph_ops omnitopo_core)
