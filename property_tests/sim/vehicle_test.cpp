@@ -12,7 +12,7 @@ namespace {
 const GroundTruth& roomWithWall() {
   static const GroundTruth gt = [] {
     World w = test::closedRoom(Vec3(6, 4, 2));
-    w.boxes.push_back(Box{Vec3(3.0, 0.0, 0.0), Vec3(3.2, 4.0, 2.0)});  // wall across the room at x = 3
+    w.boxes.push_back(Box{Vec3(3.0, 0.0, 0.0), Vec3(3.1, 4.0, 2.0)});  // one-cell wall across the room at x = 3
     return GroundTruth::build(w).value();
   }();
   return gt;
@@ -38,8 +38,13 @@ RC_GTEST_PROP(SimVehicle, everySampleBeforeTheCollisionIsFree, ()) {
   auto point = [] {
     return Vec3(*rc::gen::inRange(20, 580) * 0.01, *rc::gen::inRange(20, 380) * 0.01, *rc::gen::inRange(20, 180) * 0.01);
   };
-  const Vec3 a = point(), b = point();
-  const double r = *rc::gen::inRange(0, 30) * 0.01;
+  Vec3 a = point(), b = point();
+  if (*rc::gen::arbitrary<bool>()) {  // half the segments cross the wall at x = 3
+    a.x() = *rc::gen::inRange(20, 290) * 0.01;
+    b.x() = *rc::gen::inRange(330, 580) * 0.01;
+  }
+  const bool thin = *rc::gen::arbitrary<bool>();  // thin vehicles are the ones a coarse sampling lets through
+  const double r = *rc::gen::inRange(0, thin ? 10 : 30) * 0.01;
   const SegmentCheck c = checkSegment(gt, a, b, r);
   // Reference: fine sampling at a tenth of the resolution.
   const double len = (b - a).norm();
