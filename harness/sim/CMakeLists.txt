@@ -10,6 +10,7 @@ add_library(omnitopo_sim STATIC
   stl.cpp
   vehicle.cpp
   world.cpp
+  world_source.cpp
   world_yaml.cpp
 )
 target_link_libraries(omnitopo_sim PUBLIC omnitopo_core PRIVATE yaml-cpp)

@@ -86,6 +86,7 @@ Status GroundTruthConfig::validate() const {
   if (!(resolution > 0.0) || !std::isfinite(resolution)) return Error{"must be a positive number of metres", "resolution"};
   if (!(margin >= 0.0) || !std::isfinite(margin)) return Error{"must be a finite number of metres >= 0", "margin"};
   if (max_cells == 0) return Error{"must be positive", "max_cells"};
+  if (!(point_radius >= 0.0 && point_radius <= 1.0)) return Error{"must be in [0, 1] metres", "point_radius"};
   return Ok{};
 }
 
@@ -143,10 +144,20 @@ Result<GroundTruth> GroundTruth::build(const World& world, const GroundTruthConf
       if ((nearest - cyl.center).norm() < cyl.radius) gt.dist_[gt.index(c)] = kOccupied;
     });
   }
+  std::vector<Cell> point_stencil{Cell::Zero()};
+  if (cfg.point_radius > 0.0) {
+    point_stencil.clear();
+    const int m = static_cast<int>(std::ceil(cfg.point_radius / res));
+    for (int dz = -m; dz <= m; ++dz)
+      for (int dy = -m; dy <= m; ++dy)
+        for (int dx = -m; dx <= m; ++dx)
+          if (std::sqrt(dx * dx + dy * dy + dz * dz) * res <= cfg.point_radius + 1e-9) point_stencil.emplace_back(dx, dy, dz);
+  }
   for (const Point3f& p : world.points_W) {
     if (!p.allFinite()) continue;
     const Cell c = gt.cellOf(p.cast<double>());
-    if (gt.inGrid(c)) gt.dist_[gt.index(c)] = kOccupied;
+    for (const Cell& d : point_stencil)
+      if (gt.inGrid(c + d)) gt.dist_[gt.index(c + d)] = kOccupied;
   }
   for (const Triangle& t : world.triangles_W) {
     const std::array<Vec3, 3> v = {t.v[0].cast<double>(), t.v[1].cast<double>(), t.v[2].cast<double>()};

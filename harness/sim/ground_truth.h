@@ -25,6 +25,9 @@ struct GroundTruthConfig {
   double resolution = 0.1;                 ///< cell edge, metres
   double margin = 1.0;                     ///< metres of grid around the bounds (beyond it, space is free)
   std::size_t max_cells = 400'000'000;     ///< a larger grid is refused (memory: one byte per cell)
+  /// Metres: a map point marks every cell whose centre is within this distance of it (0: only its own cell,
+  /// the world format's rule). Closes gaps in sparse scanned clouds; a non-default value must be reported.
+  double point_radius = 0.0;
   /// Names the bad field.
   Status validate() const;
 };

@@ -7,6 +7,7 @@
 
 #include "harness/sim/builtin_worlds.h"
 #include "harness/sim/coverage.h"
+#include "harness/sim/world_source.h"
 
 namespace omnitopo::sim {
 namespace {
@@ -49,7 +50,10 @@ TEST(SimBuiltinWorlds, namesAndDescriptions) {
   const std::vector<std::string> names = builtinWorldNames();
   EXPECT_EQ(names, (std::vector<std::string>{"corridor", "forest", "tunnel"}));
   for (const std::string& n : names) EXPECT_FALSE(builtinWorldDescription(n).empty());
-  const Result<World> bad = makeBuiltinWorld("moon", 1);
+  EXPECT_EQ(makeWorld("corridor", 1).value().name, "corridor");
+  EXPECT_EQ(makeWorld(std::string(OMNITOPO_SHARED_DIR) + "/worlds/maze_6x6.yaml", 1).value().name, "maze_6x6");
+  EXPECT_FALSE(makeWorld("/nonexistent/w.yaml", 1).ok());
+  const Result<World> bad = makeWorld("moon", 1);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("corridor, forest, tunnel"), std::string::npos);
 }

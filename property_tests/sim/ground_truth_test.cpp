@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "harness/sim/coverage.h"
 #include "harness/sim/ground_truth.h"
 #include "harness/sim/world_yaml.h"
 #include "property_tests/sim/test_util.h"
@@ -164,6 +165,26 @@ TEST(SimGroundTruth, sharedWorldsBuildAndStartIsFree) {
   }
 }
 
+// spec: SIM-1 SIM-6
+TEST(SimGroundTruth, pointRadiusSealsTheSparseTunnelCloud) {
+  // darpa_tunnel.pcd is a sparse surface: with one cell per point the flood fill leaks out of the tunnel into
+  // the rest of the box; marking the cells within 0.1 m of each point seals it.
+  const World w = loadWorld(test::sharedWorld("darpa_tunnel.yaml")).value();
+  const double box = (w.bounds.max - w.bounds.min).prod();
+  GroundTruthConfig sealed;
+  sealed.point_radius = 0.1;
+  double volume[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const GroundTruth gt = GroundTruth::build(w, k == 0 ? GroundTruthConfig{} : sealed).value();
+    volume[k] = static_cast<double>(computeReachable(gt, w.start, 0.15).value().volume.count()) * 1e-3;
+  }
+  std::printf("[ sim ] darpa_tunnel reachable: %.0f m^3 with point_radius 0, %.0f m^3 with 0.1 m (box %.0f m^3)\n",
+              volume[0], volume[1], box);
+  EXPECT_GT(volume[0], 0.8 * box);
+  EXPECT_LT(volume[1], 0.3 * box);
+  EXPECT_GT(volume[1], 0.1 * box);
+}
+
 // spec: SIM-1
 TEST(SimGroundTruth, badConfigAndTooLargeGridsAreErrors) {
   World w = test::closedRoom(Vec3(2, 2, 2));
@@ -173,6 +194,9 @@ TEST(SimGroundTruth, badConfigAndTooLargeGridsAreErrors) {
   cfg = GroundTruthConfig{};
   cfg.margin = -1.0;
   EXPECT_EQ(GroundTruth::build(w, cfg).error().where, "margin");
+  cfg = GroundTruthConfig{};
+  cfg.point_radius = -0.1;
+  EXPECT_EQ(GroundTruth::build(w, cfg).error().where, "point_radius");
   cfg = GroundTruthConfig{};
   cfg.max_cells = 1000;
   EXPECT_FALSE(GroundTruth::build(w, cfg).ok());
