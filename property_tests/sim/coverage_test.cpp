@@ -4,7 +4,9 @@
 #include <rapidcheck/gtest.h>
 
 #include "harness/sim/coverage.h"
+#include "harness/sim/builtin_worlds.h"
 #include "harness/sim/sensor.h"
+#include "harness/sim/vehicle.h"
 #include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
@@ -113,6 +115,38 @@ TEST(SimCoverage, sweepOfAClosedRoomCoversNearlyAll) {
   EXPECT_GT(fat.observedCount(), both);
   EXPECT_LE(fat.coverage(), 1.0);
   EXPECT_GT(fat.coverage(), 0.97);
+}
+
+// spec: SIM-6 SIM-4 SIM-5
+TEST(SimCoverage, scriptedFlightThroughTheCorridorWorld) {
+  // The loop the explorer will run, with a fixed path: move at 1 m/s, one frame every 0.1 s.
+  const World w = makeBuiltinWorld("corridor", 1).value();
+  const GroundTruth gt = GroundTruth::build(w).value();
+  CoverageTracker tracker(gt, computeReachable(gt, w.start, 0.15).value());
+  const SensorConfig cfg;
+  DepthSensor sensor(cfg);
+  Vehicle vehicle(VehicleConfig{}, w.start);
+  const Vec3 waypoints[] = {{3.5, 1.0, 1.2}, {3.5, 3.0, 1.2}, {3.5, 1.0, 1.2}, {7.8, 1.0, 1.2}, {7.8, 3.0, 1.2}};
+  double t = 0.0;
+  std::size_t frames = 0;
+  for (const Vec3& goal : waypoints) {
+    while ((goal - vehicle.position()).norm() > 1e-9) {
+      const Vec3 step = goal - vehicle.position();
+      const Vec3 next = step.norm() <= 0.1 ? goal : Vec3(vehicle.position() + 0.1 * step.normalized());
+      ASSERT_FALSE(vehicle.moveTo(gt, next).collision);
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = vehicle.position();
+      sensor.capture(gt, T, t, &tracker);
+      t += cfg.periodS();
+      ++frames;
+    }
+  }
+  std::printf("[ sim ] corridor world, scripted %.1f m in %zu frames: coverage %.4f (%.2f of %.2f m^3), "
+              "min clearance %.2f m\n",
+              vehicle.pathLength(), frames, tracker.coverage(), tracker.exploredVolumeM3(),
+              tracker.reachableVolumeM3(), vehicle.minClearance());
+  EXPECT_EQ(vehicle.collisions(), 0u);
+  EXPECT_GT(tracker.coverage(), 0.95);
 }
 
 // spec: SIM-6
