@@ -1,6 +1,7 @@
 #include "solvers/atsp/local_search.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include "solvers/atsp/assignment.h"
@@ -27,10 +28,31 @@ class Rng {
   std::uint64_t s_;
 };
 
-constexpr int kCandidates = 8;  // candidate successors and predecessors per node
+constexpr int kCandidates = 6;  // candidate successors and predecessors per node (ranked by reduced cost)
 constexpr int kKickWindow = 50; // longest segment a kick moves
+// LK steps per move: at most a (2 kMaxDepth + 1)-opt move; one continuation per level. Measured on TSPLIB
+// and random n = 8-100 (seeds 1-10, equal kicks): depth 1 (plain 3-opt) leaves 4-6% on random n = 100,
+// depth 2 (sequential 5-opt) about 1%, depth 3 about 0.6%; wider breadth cost more time than it gained.
+constexpr int kMaxDepth = 3;
 
-/// Array tour with positions; all moves keep orientation (no reversal).
+/// A Hamiltonian path held as forward runs of the current tour (never reversed): run r covers tour
+/// positions lo, lo+1, ..., lo+len-1 (cyclic) and starts at path index first[r].
+struct Path {
+  static constexpr int kMaxRuns = 2 * kMaxDepth + 1;
+  int lo[kMaxRuns];
+  int len[kMaxRuns];
+  int first[kMaxRuns];
+  int runs = 0;
+  void append(int l, int count) {
+    first[runs] = runs == 0 ? 0 : first[runs - 1] + len[runs - 1];
+    lo[runs] = l;
+    len[runs] = count;
+    ++runs;
+  }
+};
+
+/// Array tour with positions. Moves: the reversal-free LK chain (extend) and 2-opt with reversal, whose
+/// reversed arcs are priced by prefix sums in O(1) (it mends near-symmetric instances such as kro124p).
 class Search {
  public:
   Search(const detail::WorkMatrix& w, const std::vector<Cost>& u, const std::vector<Cost>& v)
@@ -40,12 +62,24 @@ class Search {
 
   void setTour(std::vector<int> tour) {
     tour_ = std::move(tour);
+    sums_dirty_ = true;
     for (int p = 0; p < n_; ++p) pos_[tour_[p]] = p;
     cost_ = 0;
     for (int p = 0; p < n_; ++p) cost_ += arc(tour_[p], tour_[(p + 1) % n_]);
   }
   const std::vector<int>& tour() const { return tour_; }
   Cost cost() const { return cost_; }
+
+  /// ATSP-8: the tour is a permutation with consistent positions and the tracked cost is its cost, so
+  /// every move's claimed gain was its real one. O(n); run after every move in checked builds.
+  void checkInvariants() const {
+    Cost sum = 0;
+    for (int q = 0; q < n_; ++q) {
+      OMNITOPO_INVARIANT("ATSP-8", tour_[q] >= 0 && tour_[q] < n_ && pos_[tour_[q]] == q);
+      sum += arc(tour_[q], tour_[q + 1 == n_ ? 0 : q + 1]);
+    }
+    OMNITOPO_INVARIANT("ATSP-8", sum == cost_);
+  }
 
   /// Nearest-neighbour tour from `start` over the work costs.
   std::vector<int> nearestNeighbour(int start) const {
@@ -63,7 +97,7 @@ class Search {
     return t;
   }
 
-  /// Runs moves until no queued node improves.
+  /// Runs moves until no queued node improves (don't-look bits: only touched nodes are queued).
   void optimise() {
     while (head_ != queue_.size()) {
       const int a = queue_[head_++];
@@ -89,18 +123,17 @@ class Search {
     const int b1 = at(p + 1), b2 = at(p + lb), c1 = at(p + lb + 1), c2 = at(p + lb + lc), d = at(p + lb + lc + 1);
     cost_ += arc(a, c1) + arc(c2, b1) + arc(b2, d) - arc(a, b1) - arc(b2, c1) - arc(c2, d);
     swapAdjacent(p + 1, lb, lc);
+    sums_dirty_ = true;
     for (int x : {a, b1, b2, c1, c2, d}) push(x);
+#ifdef OMNITOPO_CHECKED
+    checkInvariants();
+#endif
   }
 
  private:
   Cost arc(int i, int j) const { return w_.w[static_cast<std::size_t>(i) * w_.n + static_cast<std::size_t>(j)]; }
   int at(int p) const { return tour_[((p % n_) + n_) % n_]; }
   int succ(int v) const { return tour_[pos_[v] + 1 == n_ ? 0 : pos_[v] + 1]; }
-  int pred(int v) const { return tour_[pos_[v] == 0 ? n_ - 1 : pos_[v] - 1]; }
-  int off(int from, int x) const {
-    const int d = pos_[x] - pos_[from];
-    return d < 0 ? d + n_ : d;
-  }
   void push(int v) {
     if (queued_[v]) return;
     queued_[v] = 1;
@@ -129,55 +162,216 @@ class Search {
     }
   }
 
-  /// One improving segment insertion with new arcs a -> b and d -> succ(a), if any (first found).
-  bool improveFrom(int a) {
-    const int a1 = succ(a);
-    const Cost wa = arc(a, a1);
-    for (int ib = 0; ib < k_; ++ib) {
-      const int b = out_[static_cast<std::size_t>(a) * k_ + ib];
-      if (b == a1) continue;
-      const Cost g1 = wa - arc(a, b);
-      if (g1 <= 0) continue;
-      const int b0 = pred(b);
-      const int ob = off(a, b);
-      const Cost wb = arc(b0, b);
-      for (int id = 0; id < k_; ++id) {
-        const int d = in_[static_cast<std::size_t>(a1) * k_ + id];
-        if (d == a || off(a, d) < ob) continue;  // d must end the segment that starts at b
-        const int d1 = succ(d);
-        const Cost gain = g1 + wb + arc(d, d1) - arc(d, a1) - arc(b0, d1);
-        if (gain <= 0) continue;
-        applyMove(a, a1, b0, b, d, d1, gain);
-        return true;
+  // --- the path: index of a node, node at an index ---
+  int indexOf(const Path& p, int x) const {
+    const int px = pos_[x];
+    for (int r = 0; r < p.runs; ++r) {
+      int off = px - p.lo[r];
+      if (off < 0) off += n_;
+      if (off < p.len[r]) return p.first[r] + off;
+    }
+    return -1;  // unreachable: every node is on the path
+  }
+  int nodeAt(const Path& p, int idx) const {
+    int r = 0;
+    while (idx >= p.first[r] + p.len[r]) ++r;
+    const int q = p.lo[r] + idx - p.first[r];
+    return tour_[q >= n_ ? q - n_ : q];
+  }
+  /// Appends path indices [from, to) of p to out.
+  void appendRange(Path& out, const Path& p, int from, int to) const {
+    for (int r = 0; r < p.runs && from < to; ++r) {
+      const int a = std::max(from, p.first[r]);
+      const int b = std::min(to, p.first[r] + p.len[r]);
+      if (a >= b) continue;
+      int l = p.lo[r] + a - p.first[r];
+      if (l >= n_) l -= n_;
+      out.append(l, b - a);
+    }
+  }
+  /// The path after the step with new arcs e -> b, b- -> d+: P[0, ib) P[id1, n) P[ib, id1) (ends at d).
+  Path stepped(const Path& p, int ib, int id1) const {
+    Path q;
+    appendRange(q, p, 0, ib);
+    appendRange(q, p, id1, n_);
+    appendRange(q, p, ib, id1);
+    return q;
+  }
+
+  struct Step {
+    Cost gain;  // removed minus added, the closing arc not yet counted
+    int ib, id1, d;
+  };
+
+  /// LK chain: the path s_ ... e (gain g = removed - added so far) is extended by one step: a new arc
+  /// e -> b splits it into s_..b- and a cycle b..e; removing d -> d+ on that cycle and adding b- -> d+
+  /// gives the path s_..b- d+..e b..d. Closing with d -> s_ ends the move. Applies the first improving
+  /// closed move (first found: greedier choices measured worse), else goes one step deeper with the open
+  /// step of largest gain.
+  bool extend(const Path& p, int e, Cost g, int level) {
+    Step keep[1];
+    int kept = 0;
+    const int breadth = level + 1 < kMaxDepth ? 1 : 0;
+    Cost best_close = 0;
+    Step close{};
+    const int s = s_;
+    auto consider = [&](Cost gb, int ib, int d, int d1, int id1) {
+      const Cost gd = gb + arc(d, d1);
+      if (gd <= 0) return;
+      const Cost gc = gd - arc(d, s);
+      if (gc > 0 && best_close == 0) {
+        best_close = gc;
+        close = {gd, ib, id1, d};
       }
-      // The same move reached through its third new arc b- -> d+ (d+ a candidate successor of b-).
-      for (int id = 0; id < k_; ++id) {
-        const int d1 = out_[static_cast<std::size_t>(b0) * k_ + id];
-        const int od1 = off(a, d1);
-        if (d1 != a && od1 <= ob) continue;  // d = pred(d+) must lie in b .. pred(a)
-        const int d = pred(d1);
-        const Cost gain = g1 + wb + arc(d, d1) - arc(d, a1) - arc(b0, d1);
-        if (gain <= 0) continue;
-        applyMove(a, a1, b0, b, d, d1, gain);
-        return true;
+      if (breadth == 0) return;
+      int k = kept < breadth ? kept++ : breadth;
+      if (k == breadth && gd <= keep[breadth - 1].gain) return;
+      if (k == breadth) k = breadth - 1;
+      while (k > 0 && keep[k - 1].gain < gd) {
+        keep[k] = keep[k - 1];
+        --k;
+      }
+      keep[k] = {gd, ib, id1, d};
+    };
+    const int* out_e = &out_[static_cast<std::size_t>(e) * k_];
+    const int* in_s = &in_[static_cast<std::size_t>(s) * k_];
+    // The closing candidates d -> s and their successors do not depend on b: locate them once.
+    int id_s[kCandidates], d1_s[kCandidates];
+    for (int cd = 0; cd < k_; ++cd) {
+      const int d = in_s[cd];
+      id_s[cd] = d == s ? -1 : indexOf(p, d);
+      d1_s[cd] = id_s[cd] >= 0 && id_s[cd] < n_ - 1 ? nodeAt(p, id_s[cd] + 1) : -1;
+    }
+    for (int cb = 0; cb < k_ && best_close == 0; ++cb) {
+      const int b = out_e[cb];
+      if (b == s) continue;
+      const Cost g1 = g - arc(e, b);
+      if (g1 <= 0) continue;
+      const int ib = indexOf(p, b);
+      const int b0 = nodeAt(p, ib - 1);
+      const Cost g2 = g1 + arc(b0, b);
+      const int* out_b0 = &out_[static_cast<std::size_t>(b0) * k_];
+      for (int cd = 0; cd < k_ && best_close == 0; ++cd) {  // new arc b- -> d+ a candidate of b-
+        const int d1 = out_b0[cd];
+        const int id1 = d1 == s ? 0 : indexOf(p, d1);
+        if (id1 <= ib) continue;
+        consider(g2 - arc(b0, d1), ib, nodeAt(p, id1 - 1), d1, id1);
+      }
+      for (int cd = 0; cd < k_ && best_close == 0; ++cd) {  // closing arc d -> s a candidate of s
+        const int id = id_s[cd];
+        if (id < ib || id >= n_ - 1) continue;
+        consider(g2 - arc(b0, d1_s[cd]), ib, in_s[cd], d1_s[cd], id + 1);
       }
     }
+    if (best_close > 0) {
+      apply(stepped(p, close.ib, close.id1), best_close);
+      return true;
+    }
+    if (level + 1 >= kMaxDepth) return false;
+    for (int k = 0; k < kept; ++k)
+      if (extend(stepped(p, keep[k].ib, keep[k].id1), keep[k].d, keep[k].gain, level + 1)) return true;
     return false;
   }
 
-  /// B = a1..b0, C = b..d, X = d1..a  ->  X C B (new arcs a -> b, d -> a1, b0 -> d1).
-  void applyMove(int a, int a1, int b0, int b, int d, int d1, Cost gain) {
-    const int len_b = off(a, b0);
-    const int len_c = off(a, d) - off(a, b) + 1;
-    const int len_x = n_ - len_b - len_c;
-    if (len_b + len_c <= len_c + len_x && len_b + len_c <= len_x + len_b)
-      swapAdjacent(pos_[a1], len_b, len_c);
-    else if (len_c + len_x <= len_x + len_b)
-      swapAdjacent(pos_[b], len_c, len_x);
-    else
-      swapAdjacent(pos_[d1], len_x, len_b);
+  /// Forward and backward arc sums along the tour, for O(1) reversal gains (rebuilt lazily, O(n)).
+  void prefixSums() {
+    if (!sums_dirty_) return;
+    fwd_.resize(n_ + 1);
+    bwd_.resize(n_ + 1);
+    fwd_[0] = bwd_[0] = 0;
+    for (int q = 0; q < n_; ++q) {
+      const int x = tour_[q], y = tour_[q + 1 == n_ ? 0 : q + 1];
+      fwd_[q + 1] = fwd_[q] + arc(x, y);
+      bwd_[q + 1] = bwd_[q] + arc(y, x);
+    }
+    sums_dirty_ = false;
+  }
+  /// Sum over the arcs from position i forward to position j (cyclic), in tour direction or reversed.
+  Cost span(const std::vector<Cost>& sums, int i, int j) const {
+    return j >= i ? sums[j] - sums[i] : sums[n_] - sums[i] + sums[j];
+  }
+
+  /// 2-opt with reversal: a -> a1 ... c -> c1 becomes a -> c ... a1 -> c1 (the inner path reversed, so
+  /// its arcs change cost too: gain counts both directions' sums).
+  bool twoOpt(int a) {
+    const int a1 = succ(a);
+    prefixSums();
+    const int pa1 = pos_[a1];
+    auto gainOf = [&](int c) -> Cost {
+      const int c1 = succ(c);
+      const int pc = pos_[c];
+      return arc(a, a1) + arc(c, c1) + span(fwd_, pa1, pc) - arc(a, c) - arc(a1, c1) - span(bwd_, pa1, pc);
+    };
+    const int* out_a = &out_[static_cast<std::size_t>(a) * k_];
+    for (int k = 0; k < k_; ++k) {  // new arc a -> c a candidate
+      const int c = out_a[k];
+      if (c == a1 || c == a) continue;
+      if (arc(a, a1) - arc(a, c) <= 0) continue;
+      const Cost g = gainOf(c);
+      if (g > 0) return reverse(a1, c, g);
+    }
+    const int* out_a1 = &out_[static_cast<std::size_t>(a1) * k_];
+    for (int k = 0; k < k_; ++k) {  // new arc a1 -> c1 a candidate
+      const int c1 = out_a1[k];
+      if (c1 == a || c1 == a1) continue;
+      const int c = tour_[pos_[c1] == 0 ? n_ - 1 : pos_[c1] - 1];
+      if (c == a1) continue;
+      const Cost g = gainOf(c);
+      if (g > 0) return reverse(a1, c, g);
+    }
+    return false;
+  }
+  /// Reverses the tour from x forward to y (cyclic positions).
+  bool reverse(int x, int y, Cost gain) {
+    int i = pos_[x], j = pos_[y];
+    int len = j - i;
+    if (len < 0) len += n_;
+    for (int k = 0; k < (len + 1) / 2; ++k) {
+      std::swap(tour_[i], tour_[j]);
+      pos_[tour_[i]] = i;
+      pos_[tour_[j]] = j;
+      i = i + 1 == n_ ? 0 : i + 1;
+      j = j == 0 ? n_ - 1 : j - 1;
+    }
+    const int before = tour_[pos_[y] == 0 ? n_ - 1 : pos_[y] - 1];
+    const int after = succ(x);
+    for (int v : {before, y, x, after}) push(v);
     cost_ -= gain;
-    for (int x : {a1, b0, b, d, d1}) push(x);
+    sums_dirty_ = true;
+#ifdef OMNITOPO_CHECKED
+    checkInvariants();
+#endif
+    return true;
+  }
+
+  /// One improving move that removes the arc a -> succ(a): the reversal-free chain first, then 2-opt.
+  bool improveFrom(int a) {
+    s_ = succ(a);
+    Path p;
+    p.append(pos_[s_], n_);
+    if (extend(p, a, arc(a, s_), 0)) return true;
+    return twoOpt(a);
+  }
+
+  /// Makes the closed path the tour; the ends of its runs are the nodes whose arcs changed.
+  void apply(const Path& p, Cost gain) {
+    int k = 0;
+    for (int r = 0; r < p.runs; ++r) {
+      for (int i = 0, q = p.lo[r]; i < p.len[r]; ++i, q = q + 1 == n_ ? 0 : q + 1) tmp_[k++] = tour_[q];
+    }
+    for (int r = 0; r < p.runs; ++r) {
+      push(tmp_[p.first[r]]);
+      push(tmp_[p.first[r] + p.len[r] - 1]);
+    }
+    for (int q = 0; q < n_; ++q) {
+      tour_[q] = tmp_[q];
+      pos_[tour_[q]] = q;
+    }
+    cost_ -= gain;
+    sums_dirty_ = true;
+#ifdef OMNITOPO_CHECKED
+    checkInvariants();
+#endif
   }
 
   /// Cyclic positions [p, p+lp) and [p+lp, p+lp+lq) swap places.
@@ -194,19 +388,24 @@ class Search {
   const detail::WorkMatrix& w_;
   int n_;
   int k_ = 0;
+  int s_ = 0;  // start of the path the current chain works on
   std::vector<int> tour_, pos_, tmp_;
   std::vector<int> out_, in_;  // n * k_ candidate successors / predecessors, best first
   std::vector<int> queue_;
   std::size_t head_ = 0;
   std::vector<char> queued_;
   Cost cost_ = 0;
+  std::vector<Cost> fwd_, bwd_;  // prefix sums of the tour's arcs forward / reversed
+  bool sums_dirty_ = true;
 };
 
 }  // namespace
 
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
-std::uint64_t defaultKicks(std::size_t n) { return n <= 12 ? 4 * static_cast<std::uint64_t>(n) : 3000; }
+std::uint64_t defaultKicks(std::size_t n) {
+  return n <= 12 ? 6 * static_cast<std::uint64_t>(n) : 2000;
+}
 
 namespace detail {
 

@@ -1,8 +1,10 @@
 #pragma once
-// LKH-style local search for the asymmetric case, without segment reversal: sequential 3-opt "segment
-// insertion" moves (a -> b, d -> a+, b- -> d+; Or-opt is the short-segment case) driven by candidate
-// lists ranked by assignment reduced costs (the ATSP analogue of LKH's alpha-nearness), don't-look bits,
-// and iterated with random segment-swap (double-bridge) kicks. Seeded and deterministic.
+// LKH-style local search for the asymmetric case: a Lin-Kernighan chain of reversal-free segment
+// insertions (depth 1 is the 3-opt move a -> b, d -> a+, b- -> d+, Or-opt its short-segment case; depth 2
+// a sequential 5-opt move, depth 3 a 7-opt move), plus 2-opt with reversal priced in O(1) by prefix sums,
+// driven by candidate lists ranked by assignment reduced costs (the ATSP analogue of LKH's alpha-nearness),
+// don't-look bits, and iterated with random segment-swap (double-bridge) kicks and restarts. Seeded and
+// deterministic.
 
 #include <cstddef>
 #include <cstdint>
@@ -15,7 +17,7 @@ namespace omnitopo::atsp {
 /// Local search's guarantees: heuristic, anytime (a time/kick limit returns its best tour).
 Guarantees localSearchGuarantees();
 
-/// Kicks used when options.max_kicks == 0: 4n for n <= 12 (the sub-0.1 ms frontier case), 3000 above.
+/// Kicks used when options.max_kicks == 0: 6n for n <= 12 (the sub-0.1 ms frontier case), 2000 above.
 std::uint64_t defaultKicks(std::size_t n);
 
 /// Best order found by iterated local search. lower_bound is the assignment bound; proven_optimal only
