@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Every test: installs the Debian packages, builds the checked flavour (invariants after every mutation,
+# warnings are errors) in build/checked, runs ctest -j2, then the spec traceability check.
+# Environment: OMNITOPO_SHARED_DIR (default: ../shared beside the repository), JOBS (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash ci/install_deps.sh
+bash ci/build.sh checked build/checked
+ctest --test-dir build/checked -j "${JOBS:-2}" --output-on-failure
+python3 ci/traceability.py

@@ -1,0 +1,76 @@
+// The `omnitopo` binary run as a user runs it: exit codes and what it prints.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  // stdout only
+};
+
+// Runs `omnitopo ARGS` through the shell and captures its standard output.
+CliRun omnitopo(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string("'") + OMNITOPO_EXE + "' " + args;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t got;
+  while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, got);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(Demo, JsonParsesAndHasCandidates) {
+  const CliRun r = omnitopo("demo --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);  // throws (and fails the test) on bad JSON
+  const auto& d = j.at("descriptor");
+  ASSERT_EQ(d.at("sectors").get<int>(), 180);
+  ASSERT_EQ(d.at("ranges").size(), 180u);
+  for (const auto& x : d.at("ranges")) {
+    EXPECT_GT(x.get<double>(), 0.0);
+    EXPECT_LE(x.get<double>(), d.at("d_max").get<double>());
+  }
+  const auto& st = d.at("stats");
+  EXPECT_EQ(st.at("binned").get<std::size_t>() + st.at("non_finite").get<std::size_t>() +
+                st.at("out_of_height").get<std::size_t>() + st.at("out_of_range").get<std::size_t>() +
+                st.at("too_close").get<std::size_t>(),
+            j.at("scan").at("points").get<std::size_t>());
+  EXPECT_GT(st.at("non_finite").get<std::size_t>(), 0u) << "the scan has sensor dropouts, which must be counted";
+  EXPECT_FALSE(j.at("intervals").empty());
+  EXPECT_FALSE(j.at("candidates").at("default").at("candidates").empty());
+  EXPECT_FALSE(j.at("candidates").at("paper_literal").at("candidates").empty());
+  const auto& g = j.at("graph");
+  EXPECT_EQ(g.at("waypoints").get<std::size_t>(), 1u);
+  EXPECT_GT(g.at("frontiers").get<std::size_t>(), 0u);
+  EXPECT_EQ(g.at("nodes").get<std::size_t>(), g.at("node_list").size());
+  EXPECT_GT(g.at("bytes").get<std::size_t>(), 0u);
+}
+
+TEST(Demo, TextExitsZero) {
+  const CliRun r = omnitopo("demo");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("descriptor: 180 sectors"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("topological graph after addStart"), std::string::npos) << r.out;
+}
+
+TEST(Demo, UnknownOptionExitsTwo) { EXPECT_EQ(omnitopo("demo --no-such-option 2>/dev/null").exit_code, 2); }
+
+TEST(Atsp, Br17HasOptimalLength39) {
+  const std::filesystem::path file = std::filesystem::path(OMNITOPO_SHARED_DIR) / "tsplib" / "br17.atsp";
+  ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing: configure with -DOMNITOPO_SHARED_DIR=";
+  const CliRun r = omnitopo("atsp '" + file.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("length").get<double>(), 39.0) << r.out;
+}
+
+}  // namespace
