@@ -17,7 +17,8 @@ Passage passage(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double width
 }
 
 int findRoot(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+  while (parent[static_cast<std::size_t>(i)] != i)
+    i = parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
   return i;
 }
 }  // namespace
@@ -42,7 +43,8 @@ Status ForestConfig::validate() const {
   if (!positive(size_x)) return Error{"must be positive", "size_x"};
   if (!positive(size_y)) return Error{"must be positive", "size_y"};
   if (!positive(size_z)) return Error{"must be positive", "size_z"};
-  if (!(density_per_m2 >= 0.0 && density_per_m2 <= 1.0)) return Error{"must be in [0, 1] trunks per m^2", "density_per_m2"};
+  if (!(density_per_m2 >= 0.0 && density_per_m2 <= 1.0))
+    return Error{"must be in [0, 1] trunks per m^2", "density_per_m2"};
   if (!positive(radius_min)) return Error{"must be positive", "radius_min"};
   if (!(radius_max >= radius_min) || !std::isfinite(radius_max)) return Error{"must be >= radius_min", "radius_max"};
   if (!(min_gap >= 0.0) || !std::isfinite(min_gap)) return Error{"must be >= 0", "min_gap"};
@@ -150,8 +152,8 @@ World makeCorridor() {
   w.solid = true;
   w.bounds = Box{Vec3::Zero(), Vec3(10.0, 4.0, 2.5)};
   w.start = Vec3(1.0, 1.0, 1.2);
-  w.passages.push_back(passage({0.8, 1.0}, {7.8, 1.0}, 1.4, 2.5));  // main corridor, 1.4 m wide
-  w.passages.push_back(passage({7.8, 1.0}, {7.8, 3.2}, 1.4, 2.5));  // the bend, ending in a dead end
+  w.passages.push_back(passage({0.8, 1.0}, {7.8, 1.0}, 1.4, 2.5));        // main corridor, 1.4 m wide
+  w.passages.push_back(passage({7.8, 1.0}, {7.8, 3.2}, 1.4, 2.5));        // the bend, ending in a dead end
   w.free_boxes.push_back(Box{Vec3(2.0, 2.3, 0.0), Vec3(5.0, 3.8, 2.5)});  // side room
   w.free_boxes.push_back(Box{Vec3(3.1, 1.5, 0.0), Vec3(3.9, 2.4, 2.5)});  // its 0.8 m door
   return w;
@@ -160,9 +162,12 @@ World makeCorridor() {
 std::vector<std::string> builtinWorldNames() { return {"corridor", "forest", "tunnel"}; }
 
 std::string builtinWorldDescription(const std::string& name) {
-  if (name == "corridor") return "10 x 4 x 2.5 m corridor with one bend and a side room behind a 0.8 m door (for quick tests)";
-  if (name == "forest") return "50 x 50 x 2 m forest: about 100 vertical trunks (0.04 per m^2), start in a 3 m clearing";
-  if (name == "tunnel") return "120 x 53 x 3 m subterranean tunnel network: corridors 2-5 m wide, branches, bends, loops, dead ends";
+  if (name == "corridor")
+    return "10 x 4 x 2.5 m corridor with one bend and a side room behind a 0.8 m door (for quick tests)";
+  if (name == "forest")
+    return "50 x 50 x 2 m forest: about 100 vertical trunks (0.04 per m^2), start in a 3 m clearing";
+  if (name == "tunnel")
+    return "120 x 53 x 3 m subterranean tunnel network: corridors 2-5 m wide, branches, bends, loops, dead ends";
   return "";
 }
 

@@ -15,11 +15,11 @@ namespace omnitopo::sim {
 /// and dead-end stubs. Floor and ceiling are the bounds' z faces.
 struct TunnelConfig {
   double size_x = 120.0, size_y = 53.0, size_z = 3.0;  ///< bounds [0, size], metres
-  int junctions_x = 6, junctions_y = 3;                 ///< lattice of junctions
-  double width_min = 2.0, width_max = 5.0;              ///< corridor width range, metres
-  double loop_probability = 0.2;                        ///< chance a lattice edge outside the tree is added
-  int dead_ends = 6;                                    ///< number of dead-end stubs
-  double start_z = 1.5;                                 ///< start height, metres
+  int junctions_x = 6, junctions_y = 3;                ///< lattice of junctions
+  double width_min = 2.0, width_max = 5.0;             ///< corridor width range, metres
+  double loop_probability = 0.2;                       ///< chance a lattice edge outside the tree is added
+  int dead_ends = 6;                                   ///< number of dead-end stubs
+  double start_z = 1.5;                                ///< start height, metres
   /// Names the bad field.
   Status validate() const;
 };

@@ -57,9 +57,9 @@ Result<ReachableSet> computeReachable(const GroundTruth& gt, const Vec3& start, 
         }
       }
   if (!std::isfinite(best))
-    return Error{"no cell next to the start admits the vehicle sphere of radius " + std::to_string(vehicle_radius) +
-                     " m",
-                 "start"};
+    return Error{
+        "no cell next to the start admits the vehicle sphere of radius " + std::to_string(vehicle_radius) + " m",
+        "start"};
   out.centres.insert(gt.index(seed));
   stack.push_back(static_cast<std::uint32_t>(gt.index(seed)));
   while (!stack.empty()) {
@@ -83,7 +83,8 @@ Result<ReachableSet> computeReachable(const GroundTruth& gt, const Vec3& start, 
   for (int dz = -m; dz <= m; ++dz)
     for (int dy = -m; dy <= m; ++dy)
       for (int dx = -m; dx <= m; ++dx)
-        if (std::sqrt(dx * dx + dy * dy + dz * dz) * gt.resolution() <= vehicle_radius) stencil.emplace_back(dx, dy, dz);
+        if (std::sqrt(dx * dx + dy * dy + dz * dz) * gt.resolution() <= vehicle_radius)
+          stencil.emplace_back(dx, dy, dz);
   for (std::size_t i = 0; i < gt.cellCount(); ++i) {
     if (!out.centres.test(i)) continue;
     const Cell c = gt.cellAt(i);
@@ -114,8 +115,7 @@ CoverageTracker::CoverageTracker(const GroundTruth& gt, ReachableSet reachable)
   OMNITOPO_EXPECTS("SIM-6", reachable_.volume.universe() == gt.cellCount());
 }
 
-void CoverageTracker::observeRays(const Eigen::Isometry3d& T_W_B_true, const std::vector<Vec3>& dirs_B,
-                                  double d_max) {
+void CoverageTracker::observeRays(const Eigen::Isometry3d& T_W_B_true, const std::vector<Vec3>& dirs_B, double d_max) {
   const Vec3 origin = T_W_B_true.translation();
   const Eigen::Matrix3d R = T_W_B_true.linear();
   for (const Vec3& d_B : dirs_B) {

@@ -16,8 +16,8 @@ namespace omnitopo::sim {
 /// The reachable volume: sphere centres connected to the start, and the cells the body can occupy.
 struct ReachableSet {
   double vehicle_radius = 0.15;  ///< metres, the radius it was computed for
-  CellSet centres;               ///< cells (centres inside the bounds) where the vehicle sphere fits, 6-connected to the start
-  CellSet volume;                ///< centres dilated by the vehicle radius: cells the body can reach
+  CellSet centres;  ///< cells (centres inside the bounds) where the vehicle sphere fits, 6-connected to the start
+  CellSet volume;   ///< centres dilated by the vehicle radius: cells the body can reach
   /// Bytes held (capacity).
   std::size_t memoryBytes() const noexcept { return centres.memoryBytes() + volume.memoryBytes(); }
 };

@@ -83,7 +83,8 @@ void distanceTransform1d(const std::uint8_t* f_in, std::size_t n, std::ptrdiff_t
 }  // namespace
 
 Status GroundTruthConfig::validate() const {
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) return Error{"must be a positive number of metres", "resolution"};
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    return Error{"must be a positive number of metres", "resolution"};
   if (!(margin >= 0.0) || !std::isfinite(margin)) return Error{"must be a finite number of metres >= 0", "margin"};
   if (max_cells == 0) return Error{"must be positive", "max_cells"};
   if (!(point_radius >= 0.0 && point_radius <= 1.0)) return Error{"must be in [0, 1] metres", "point_radius"};
@@ -151,7 +152,8 @@ Result<GroundTruth> GroundTruth::build(const World& world, const GroundTruthConf
     for (int dz = -m; dz <= m; ++dz)
       for (int dy = -m; dy <= m; ++dy)
         for (int dx = -m; dx <= m; ++dx)
-          if (std::sqrt(dx * dx + dy * dy + dz * dz) * res <= cfg.point_radius + 1e-9) point_stencil.emplace_back(dx, dy, dz);
+          if (std::sqrt(dx * dx + dy * dy + dz * dz) * res <= cfg.point_radius + 1e-9)
+            point_stencil.emplace_back(dx, dy, dz);
   }
   for (const Point3f& p : world.points_W) {
     if (!p.allFinite()) continue;
@@ -176,8 +178,8 @@ Result<GroundTruth> GroundTruth::fromOccupancy(const Vec3& origin, double resolu
                                                const std::vector<bool>& occupied, const Box& bounds) {
   if (!(resolution > 0.0)) return Error{"must be positive", "resolution"};
   if ((dims.array() <= 0).any()) return Error{"every dimension must be positive", "dims"};
-  const std::size_t n = static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) *
-                        static_cast<std::size_t>(dims.z());
+  const std::size_t n =
+      static_cast<std::size_t>(dims.x()) * static_cast<std::size_t>(dims.y()) * static_cast<std::size_t>(dims.z());
   if (occupied.size() != n)
     return Error{"has " + std::to_string(occupied.size()) + " cells, dims need " + std::to_string(n), "occupied"};
   GroundTruth gt;
@@ -226,7 +228,8 @@ void GroundTruth::computeDistances() {
       distanceTransform1d(base, nz, static_cast<std::ptrdiff_t>(nx * ny), f, v, z, base);
     }
   // A value is 0 exactly at the occupied cells: the transform moves no obstacle.
-  OMNITOPO_ENSURES("SIM-8", static_cast<std::size_t>(std::count(dist_.begin(), dist_.end(), kOccupied)) == occupied_before);
+  OMNITOPO_ENSURES("SIM-8",
+                   static_cast<std::size_t>(std::count(dist_.begin(), dist_.end(), kOccupied)) == occupied_before);
 }
 
 double GroundTruth::distance(const Vec3& p) const noexcept {
@@ -264,7 +267,7 @@ bool GroundTruth::isSphereFreeAtCell(const Cell& c, double r) const {
     const double d = std::sqrt(static_cast<double>(dist_[index(c)]));
     const double rc = r / res_;
     if (dist_[index(c)] == kOccupied) return false;
-    if (d - 0.5 * std::sqrt(3.0) >= rc) return true;  // every occupied cube is farther than r
+    if (d - 0.5 * std::sqrt(3.0) >= rc) return true;          // every occupied cube is farther than r
     if (dist_[index(c)] < 255 && d - 0.5 < rc) return false;  // the nearest occupied cube is closer than r
   }
   return isSphereFree(cellCenter(c), r);

@@ -3,9 +3,9 @@
 // One byte per cell: the squared distance (in cells) from the cell's centre to the nearest occupied cell's
 // centre, capped at 255; 0 means occupied. Occupied cells are solid cubes for every query here.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -22,9 +22,9 @@ namespace omnitopo::sim {
 
 /// How the ground truth grid is built.
 struct GroundTruthConfig {
-  double resolution = 0.1;                 ///< cell edge, metres
-  double margin = 1.0;                     ///< metres of grid around the bounds (beyond it, space is free)
-  std::size_t max_cells = 400'000'000;     ///< a larger grid is refused (memory: one byte per cell)
+  double resolution = 0.1;              ///< cell edge, metres
+  double margin = 1.0;                  ///< metres of grid around the bounds (beyond it, space is free)
+  std::size_t max_cells = 400'000'000;  ///< a larger grid is refused (memory: one byte per cell)
   /// Metres: a map point marks every cell whose centre is within this distance of it (0: only its own cell,
   /// the world format's rule). Closes gaps in sparse scanned clouds; a non-default value must be reported.
   double point_radius = 0.0;
@@ -37,9 +37,9 @@ using Cell = Eigen::Vector3i;
 
 /// Result of a ray cast: the first occupied cell along the ray within the range, if any.
 struct RayHit {
-  bool hit = false;        ///< an occupied cell was entered before max_range
-  double range = 0.0;      ///< metres from the origin to where the ray enters that cell (max_range if no hit)
-  std::size_t cell = 0;    ///< linear index of the hit cell (valid when hit)
+  bool hit = false;      ///< an occupied cell was entered before max_range
+  double range = 0.0;    ///< metres from the origin to where the ray enters that cell (max_range if no hit)
+  std::size_t cell = 0;  ///< linear index of the hit cell (valid when hit)
 };
 
 /// The occupancy and distance grid of a world (see the file comment).
@@ -62,9 +62,7 @@ class GroundTruth {
   /// The world's exploration box (coverage counts only cells whose centre is inside it).
   const Box& bounds() const noexcept { return bounds_; }
 
-  bool inGrid(const Cell& c) const noexcept {
-    return (c.array() >= 0).all() && (c.array() < dims_.array()).all();
-  }
+  bool inGrid(const Cell& c) const noexcept { return (c.array() >= 0).all() && (c.array() < dims_.array()).all(); }
   /// The cell containing p (may be outside the grid).
   Cell cellOf(const Vec3& p) const noexcept {
     return Cell(static_cast<int>(std::floor((p.x() - origin_.x()) / res_)),
@@ -74,8 +72,9 @@ class GroundTruth {
   Vec3 cellCenter(const Cell& c) const noexcept { return origin_ + (c.cast<double>().array() + 0.5).matrix() * res_; }
   std::size_t index(const Cell& c) const noexcept {
     return static_cast<std::size_t>(c.x()) +
-           static_cast<std::size_t>(dims_.x()) * (static_cast<std::size_t>(c.y()) +
-                                                  static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(c.z()));
+           static_cast<std::size_t>(dims_.x()) *
+               (static_cast<std::size_t>(c.y()) +
+                static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(c.z()));
   }
   Cell cellAt(std::size_t index) const noexcept {
     const auto nx = static_cast<std::size_t>(dims_.x());
@@ -127,8 +126,8 @@ class GroundTruth {
 
 template <class Visit>
 RayHit GroundTruth::traverse(const Vec3& origin, const Vec3& dir, double max_range, Visit&& visit) const {
-  OMNITOPO_EXPECTS("SIM-3", origin.allFinite() && dir.allFinite() && std::abs(dir.norm() - 1.0) < 1e-6 &&
-                                max_range >= 0.0);
+  OMNITOPO_EXPECTS("SIM-3",
+                   origin.allFinite() && dir.allFinite() && std::abs(dir.norm() - 1.0) < 1e-6 && max_range >= 0.0);
   RayHit out;
   out.range = max_range;
   // Clip [0, max_range] to the grid box (slab method).

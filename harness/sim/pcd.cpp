@@ -104,8 +104,8 @@ double readScalar(const unsigned char* p, std::size_t size) {
 }
 
 void keep(PointCloud& cloud, double x, double y, double z) {
-  if (std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::abs(x) < 3.0e38 &&
-      std::abs(y) < 3.0e38 && std::abs(z) < 3.0e38)
+  if (std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::abs(x) < 3.0e38 && std::abs(y) < 3.0e38 &&
+      std::abs(z) < 3.0e38)
     cloud.points.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
   else
     ++cloud.non_finite_skipped;
@@ -139,8 +139,8 @@ Result<PointCloud> parsePcd(std::string_view bytes, const std::string& source) {
     } else if (key == "SIZE" || key == "TYPE" || key == "COUNT") {
       if (fields.empty()) return err(std::string(key) + " before FIELDS");
       if (n != fields.size())
-        return err(std::string(key) + " has " + std::to_string(n) + " entries for " +
-                   std::to_string(fields.size()) + " fields");
+        return err(std::string(key) + " has " + std::to_string(n) + " entries for " + std::to_string(fields.size()) +
+                   " fields");
       for (std::size_t i = 0; i < n; ++i) {
         if (key == "TYPE") {
           if (w[i + 1].size() != 1 || std::string_view("FIU").find(w[i + 1][0]) == std::string_view::npos)
@@ -232,8 +232,7 @@ Result<PointCloud> parsePcd(std::string_view bytes, const std::string& source) {
       ++seen;
     }
     if (seen != n_points)
-      return Error{"truncated: declares " + std::to_string(n_points) + " points, has " + std::to_string(seen),
-                   source};
+      return Error{"truncated: declares " + std::to_string(n_points) + " points, has " + std::to_string(seen), source};
   } else if (data == "binary") {
     if (point_size != 0 && n_points > body.size() / point_size)
       return Error{"truncated: declares " + std::to_string(n_points) + " points of " + std::to_string(point_size) +
@@ -265,8 +264,7 @@ Result<PointCloud> parsePcd(std::string_view bytes, const std::string& source) {
     if (uncompressed > 100 * std::size_t{compressed} + 64)
       return Error{"binary_compressed: uncompressed size is impossible for the compressed size", source};
     std::vector<unsigned char> raw(uncompressed);
-    if (!lzfDecompress(body.substr(8, compressed), raw))
-      return Error{"binary_compressed: corrupt LZF data", source};
+    if (!lzfDecompress(body.substr(8, compressed), raw)) return Error{"binary_compressed: corrupt LZF data", source};
     std::size_t field_start[3] = {0, 0, 0};
     std::size_t acc = 0;
     for (std::size_t i = 0; i < fields.size(); ++i) {

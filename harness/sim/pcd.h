@@ -15,7 +15,7 @@ namespace omnitopo::sim {
 
 /// The finite points of a PCD file, in its own frame (metres), and how many non-finite points were skipped.
 struct PointCloud {
-  std::vector<Point3f> points;        ///< finite points, file order
+  std::vector<Point3f> points;         ///< finite points, file order
   std::size_t non_finite_skipped = 0;  ///< points with a NaN or Inf coordinate (PCL's "invalid"), not kept
   /// Bytes held (capacity).
   std::size_t memoryBytes() const { return points.capacity() * sizeof(Point3f); }

@@ -20,7 +20,8 @@ bool fraction(double f) { return f >= 0.0 && f <= 1.0; }
 Status SensorConfig::validate() const {
   if (!(azimuth_step_deg > 0.0 && azimuth_step_deg <= 360.0) || !divides(360.0, azimuth_step_deg))
     return Error{"must be in (0, 360] and divide 360", "azimuth_step_deg"};
-  if (!(elevation_min_deg >= -90.0 && elevation_min_deg <= 90.0)) return Error{"must be in [-90, 90]", "elevation_min_deg"};
+  if (!(elevation_min_deg >= -90.0 && elevation_min_deg <= 90.0))
+    return Error{"must be in [-90, 90]", "elevation_min_deg"};
   if (!(elevation_max_deg >= elevation_min_deg && elevation_max_deg <= 90.0))
     return Error{"must be in [elevation_min_deg, 90]", "elevation_max_deg"};
   if (!(elevation_step_deg > 0.0) ||
@@ -42,7 +43,8 @@ Status SensorConfig::validate() const {
 
 std::vector<Vec3> rayDirections(const SensorConfig& cfg) {
   const int n_az = static_cast<int>(std::lround(360.0 / cfg.azimuth_step_deg));
-  const int n_el = static_cast<int>(std::lround((cfg.elevation_max_deg - cfg.elevation_min_deg) / cfg.elevation_step_deg)) + 1;
+  const int n_el =
+      static_cast<int>(std::lround((cfg.elevation_max_deg - cfg.elevation_min_deg) / cfg.elevation_step_deg)) + 1;
   std::vector<Vec3> dirs;
   dirs.reserve(static_cast<std::size_t>(n_az) * static_cast<std::size_t>(n_el));
   for (int a = 0; a < n_az; ++a) {
@@ -72,8 +74,9 @@ Frame DepthSensor::capture(const GroundTruth& gt, const Eigen::Isometry3d& T_W_B
   const Eigen::Matrix3d R = T_W_B_true.linear();
   for (const Vec3& d_B : dirs_B_) {
     const Vec3 d_W = (R * d_B).normalized();
-    const RayHit hit = tracker ? gt.traverse(origin, d_W, cfg_.d_max, [tracker](std::size_t i) { tracker->markObserved(i); })
-                               : gt.castRay(origin, d_W, cfg_.d_max);
+    const RayHit hit =
+        tracker ? gt.traverse(origin, d_W, cfg_.d_max, [tracker](std::size_t i) { tracker->markObserved(i); })
+                : gt.castRay(origin, d_W, cfg_.d_max);
     double range = hit.hit ? hit.range : -1.0;
     if (cfg_.noise) {
       // Four draws per ray whatever happens, so one ray's outcome never shifts the next ray's noise.
@@ -95,7 +98,8 @@ Frame DepthSensor::capture(const GroundTruth& gt, const Eigen::Isometry3d& T_W_B
   if (cfg_.odometry_noise) {
     Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
     delta.translation() = Vec3(standardNormal(rng), standardNormal(rng), standardNormal(rng)) * cfg_.odometry_sigma_m;
-    delta.linear() = Eigen::AngleAxisd(standardNormal(rng) * cfg_.odometry_sigma_yaw_deg * kDeg, Vec3::UnitZ()).toRotationMatrix();
+    delta.linear() =
+        Eigen::AngleAxisd(standardNormal(rng) * cfg_.odometry_sigma_yaw_deg * kDeg, Vec3::UnitZ()).toRotationMatrix();
     frame.T_W_B = delta * T_W_B_true;
   }
   for (const Point3f& p : frame.points_B) OMNITOPO_ENSURES("SIM-5", p.norm() <= cfg_.d_max * (1.0 + 1e-6) + 1e-6);

@@ -51,9 +51,7 @@ bool parseFloat(std::string_view word, float& out) {
 
 Result<std::vector<Triangle>> parseAscii(std::string_view bytes, const std::string& source) {
   Tokens tok(bytes);
-  auto err = [&](const std::string& message) {
-    return Error{message, source + ":" + std::to_string(tok.line())};
-  };
+  auto err = [&](const std::string& message) { return Error{message, source + ":" + std::to_string(tok.line())}; };
   auto expect = [&](std::string_view word) -> bool { return tok.next() == word; };
   if (tok.next() != "solid") return err("an ASCII STL starts with 'solid'");
   tok.skipLine();

@@ -21,11 +21,11 @@ struct VehicleConfig {
 
 /// Result of checking a straight motion of the vehicle sphere.
 struct SegmentCheck {
-  bool collision = false;           ///< some sample along the segment intersects an occupied cell
+  bool collision = false;               ///< some sample along the segment intersects an occupied cell
   Vec3 first_collision = Vec3::Zero();  ///< the first colliding sample (valid when collision)
-  Vec3 last_free = Vec3::Zero();    ///< the last free sample before it (the start when it collides at once)
-  double fraction = 1.0;            ///< position of first_collision along the segment, in [0, 1]
-  double min_clearance = 0.0;       ///< smallest GroundTruth::distance over the samples, metres
+  Vec3 last_free = Vec3::Zero();        ///< the last free sample before it (the start when it collides at once)
+  double fraction = 1.0;                ///< position of first_collision along the segment, in [0, 1]
+  double min_clearance = 0.0;           ///< smallest GroundTruth::distance over the samples, metres
 };
 
 /// Samples the segment a -> b every <= resolution / 2 (both ends included) and tests the sphere of radius r

@@ -34,8 +34,7 @@ double distanceToRock(const World& world, const Vec3& p) {
 Status World::validate() const {
   const char* axis[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(bounds.min[i]) || !std::isfinite(bounds.max[i]))
-      return Error{"bounds are not finite", "bounds"};
+    if (!std::isfinite(bounds.min[i]) || !std::isfinite(bounds.max[i])) return Error{"bounds are not finite", "bounds"};
     if (!(bounds.min[i] < bounds.max[i]))
       return Error{std::string("inverted bounds: min.") + axis[i] + " = " + std::to_string(bounds.min[i]) +
                        " is not less than max." + axis[i] + " = " + std::to_string(bounds.max[i]),

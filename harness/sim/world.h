@@ -15,16 +15,16 @@ namespace omnitopo::sim {
 /// A world: everything in the world frame, metres. Occupied space is the union of the obstacles; when `solid`
 /// is set, everything outside the carved passages and free boxes is rock as well (tunnels).
 struct World {
-  std::string name;                    ///< world name (from the file or the generator)
-  Box bounds;                          ///< the exploration box; coverage counts only cells inside it
-  Vec3 start = Vec3::Zero();           ///< start position of the vehicle (free space)
-  bool solid = false;                  ///< true: space is rock except the carved passages / free_boxes
-  std::vector<Passage> passages;       ///< free space carved into the rock (solid worlds only)
-  std::vector<Box> free_boxes;         ///< free space carved into the rock (solid worlds only)
-  std::vector<Box> boxes;              ///< solid boxes
-  std::vector<Cylinder> cylinders;     ///< solid vertical cylinders
-  std::vector<Point3f> points_W;       ///< occupied points of a point-cloud map (one occupied cell each)
-  std::vector<Triangle> triangles_W;   ///< surface triangles of a mesh map
+  std::string name;                   ///< world name (from the file or the generator)
+  Box bounds;                         ///< the exploration box; coverage counts only cells inside it
+  Vec3 start = Vec3::Zero();          ///< start position of the vehicle (free space)
+  bool solid = false;                 ///< true: space is rock except the carved passages / free_boxes
+  std::vector<Passage> passages;      ///< free space carved into the rock (solid worlds only)
+  std::vector<Box> free_boxes;        ///< free space carved into the rock (solid worlds only)
+  std::vector<Box> boxes;             ///< solid boxes
+  std::vector<Cylinder> cylinders;    ///< solid vertical cylinders
+  std::vector<Point3f> points_W;      ///< occupied points of a point-cloud map (one occupied cell each)
+  std::vector<Triangle> triangles_W;  ///< surface triangles of a mesh map
 
   /// Bounds valid (finite, min < max on every axis) and start finite and inside the bounds; names the field.
   Status validate() const;

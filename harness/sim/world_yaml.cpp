@@ -46,8 +46,7 @@ class Parser {
       os << "start is inside or within the vehicle radius " << cfg_.vehicle_radius << " m of " << c->describe();
       if (c->kind == StartConflict::Kind::Box) os << " (obstacle at " << box_marks_[c->index] << ")";
       if (c->kind == StartConflict::Kind::Cylinder) os << " (obstacle at " << cylinder_marks_[c->index] << ")";
-      if (c->kind == StartConflict::Kind::Point || c->kind == StartConflict::Kind::Triangle)
-        os << " of the map file";
+      if (c->kind == StartConflict::Kind::Point || c->kind == StartConflict::Kind::Triangle) os << " of the map file";
       os << ", distance " << c->distance << " m";
       fail(start, "start", os.str());
     }
@@ -169,7 +168,8 @@ class Parser {
         Box b;
         b.min = vec3(required(box, "min", field + ".box"), field + ".box.min");
         b.max = vec3(required(box, "max", field + ".box"), field + ".box.max");
-        if ((b.min.array() >= b.max.array()).any()) fail(box, field + ".box", "min must be less than max on every axis");
+        if ((b.min.array() >= b.max.array()).any())
+          fail(box, field + ".box", "min must be less than max on every axis");
         world.boxes.push_back(b);
         box_marks_.push_back(at(box));
       } else {
@@ -177,7 +177,8 @@ class Parser {
         if (!cyl.IsMap()) fail(cyl, field + ".cylinder", "expected {center: [x, y], radius: r, z: [zmin, zmax]}");
         checkKeys(cyl, field + ".cylinder", {"center", "radius", "z"});
         Cylinder c;
-        const std::vector<double> center = numbers(required(cyl, "center", field + ".cylinder"), field + ".cylinder.center", 2);
+        const std::vector<double> center =
+            numbers(required(cyl, "center", field + ".cylinder"), field + ".cylinder.center", 2);
         c.center = Eigen::Vector2d(center[0], center[1]);
         const YAML::Node radius = required(cyl, "radius", field + ".cylinder");
         c.radius = number(radius, field + ".cylinder.radius");

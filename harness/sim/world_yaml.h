@@ -13,8 +13,8 @@ namespace omnitopo::sim {
 
 /// How a world file is loaded and checked.
 struct WorldLoadConfig {
-  double vehicle_radius = 0.15;                     ///< metres; the start must be this far from all geometry
-  bool load_map = true;                             ///< false: check the map section but do not read the file
+  double vehicle_radius = 0.15;                       ///< metres; the start must be this far from all geometry
+  bool load_map = true;                               ///< false: check the map section but do not read the file
   std::size_t max_yaml_bytes = std::size_t{1} << 22;  ///< a larger world file is rejected (4 MiB)
   std::size_t max_map_bytes = std::size_t{1} << 31;   ///< a larger map file is rejected (2 GiB)
   /// Names the bad field.

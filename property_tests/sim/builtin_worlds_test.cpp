@@ -102,10 +102,11 @@ TEST(SimBuiltinWorlds, tunnelAtFullResolution) {
   const double build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   const double reach_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   const double res3 = 1e-3;
-  std::printf("[ sim ] tunnel seed 1 at 0.1 m: %d x %d x %d = %zu cells, ground truth %zu bytes built in %.0f ms; "
-              "reachable %.0f m^3 (%zu bytes) in %.0f ms; %zu passages\n",
-              gt.dims().x(), gt.dims().y(), gt.dims().z(), gt.cellCount(), gt.memoryBytes(), build_ms,
-              static_cast<double>(r.volume.count()) * res3, r.memoryBytes(), reach_ms, w.passages.size());
+  std::printf(
+      "[ sim ] tunnel seed 1 at 0.1 m: %d x %d x %d = %zu cells, ground truth %zu bytes built in %.0f ms; "
+      "reachable %.0f m^3 (%zu bytes) in %.0f ms; %zu passages\n",
+      gt.dims().x(), gt.dims().y(), gt.dims().z(), gt.cellCount(), gt.memoryBytes(), build_ms,
+      static_cast<double>(r.volume.count()) * res3, r.memoryBytes(), reach_ms, w.passages.size());
   EXPECT_EQ(gt.memoryBytes(), gt.cellCount());
   EXPECT_GT(static_cast<double>(r.volume.count()) / static_cast<double>(freeInBounds(gt)), 0.95);
 }

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/coverage.h"
 #include "harness/sim/builtin_worlds.h"
+#include "harness/sim/coverage.h"
 #include "harness/sim/sensor.h"
 #include "harness/sim/vehicle.h"
 #include "property_tests/sim/test_util.h"
@@ -141,10 +141,11 @@ TEST(SimCoverage, scriptedFlightThroughTheCorridorWorld) {
       ++frames;
     }
   }
-  std::printf("[ sim ] corridor world, scripted %.1f m in %zu frames: coverage %.4f (%.2f of %.2f m^3), "
-              "min clearance %.2f m\n",
-              vehicle.pathLength(), frames, tracker.coverage(), tracker.exploredVolumeM3(),
-              tracker.reachableVolumeM3(), vehicle.minClearance());
+  std::printf(
+      "[ sim ] corridor world, scripted %.1f m in %zu frames: coverage %.4f (%.2f of %.2f m^3), "
+      "min clearance %.2f m\n",
+      vehicle.pathLength(), frames, tracker.coverage(), tracker.exploredVolumeM3(), tracker.reachableVolumeM3(),
+      vehicle.minClearance());
   EXPECT_EQ(vehicle.collisions(), 0u);
   EXPECT_GT(tracker.coverage(), 0.95);
 }

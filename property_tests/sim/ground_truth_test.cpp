@@ -80,8 +80,10 @@ RC_GTEST_PROP(SimGroundTruth, rayCastAgreesWithFineStepMarcher, ()) {
       RC_ASSERT(hit.hit);
       RC_ASSERT(hit.range <= *march + 1e-9);
       // Earlier than the marcher only by grazing a cell the marcher stepped over.
-      if (hit.cell != march_cell) RC_ASSERT(chordThroughCell(gt, hit.cell, o, d) <= 2 * step);
-      else RC_ASSERT(std::abs(hit.range - *march) <= 2 * step);
+      if (hit.cell != march_cell)
+        RC_ASSERT(chordThroughCell(gt, hit.cell, o, d) <= 2 * step);
+      else
+        RC_ASSERT(std::abs(hit.range - *march) <= 2 * step);
     } else if (hit.hit) {
       RC_ASSERT(chordThroughCell(gt, hit.cell, o, d) <= 2 * step || max_range - hit.range <= 2 * step);
     }
@@ -98,7 +100,8 @@ RC_GTEST_PROP(SimGroundTruth, distanceFieldIsExactUpToTheCap, ()) {
     if (gt.occupiedIndex(i)) occupied.push_back(i);
   for (std::size_t i = 0; i < gt.cellCount(); ++i) {
     int best = 255;
-    for (std::size_t j : occupied) best = std::min<int>(best, static_cast<int>((gt.cellAt(i) - gt.cellAt(j)).squaredNorm()));
+    for (std::size_t j : occupied)
+      best = std::min<int>(best, static_cast<int>((gt.cellAt(i) - gt.cellAt(j)).squaredNorm()));
     RC_ASSERT(static_cast<int>(gt.squaredCellDistance(i)) == best);
   }
 }
@@ -130,7 +133,8 @@ TEST(SimGroundTruth, primitivesRasteriseWhereTheyAre) {
   w.start = Vec3(0.5, 0.5, 1.0);
   w.boxes.push_back(Box{Vec3(2.03, 1.0, 0.0), Vec3(2.09, 3.0, 2.0)});  // thinner than a cell: still a wall
   w.cylinders.push_back(Cylinder{{1.0, 3.0}, 0.3, 0.0, 2.0});
-  w.triangles_W.push_back(Triangle{{Point3f(3.0f, 0.25f, 0.2f), Point3f(3.9f, 0.25f, 0.2f), Point3f(3.0f, 0.25f, 1.9f)}});
+  w.triangles_W.push_back(
+      Triangle{{Point3f(3.0f, 0.25f, 0.2f), Point3f(3.9f, 0.25f, 0.2f), Point3f(3.0f, 0.25f, 1.9f)}});
   w.points_W.push_back(Point3f(0.55f, 3.55f, 1.55f));
   const GroundTruth gt = GroundTruth::build(w).value();
   EXPECT_TRUE(gt.occupiedAt(Vec3(2.05, 2.0, 1.0)));

@@ -50,7 +50,8 @@ std::string binaryStl(const std::vector<Triangle>& tris) {
 
 // spec: SIM-2
 TEST(SimPcd, asciiWithExtraFieldsAndNanPoints) {
-  const std::string pcd = header("ascii", 3, "x y z rgb", "4 4 4 4", "F F F U") + "1 2 3 7\nnan nan nan 0\n-1.5 0 2e-1 9\n";
+  const std::string pcd =
+      header("ascii", 3, "x y z rgb", "4 4 4 4", "F F F U") + "1 2 3 7\nnan nan nan 0\n-1.5 0 2e-1 9\n";
   const Result<PointCloud> c = parsePcd(pcd, "t.pcd");
   ASSERT_TRUE(c.ok()) << c.error().describe();
   ASSERT_EQ(c.value().points.size(), 2u);
@@ -96,11 +97,11 @@ TEST(SimPcd, compressedBackReference) {
   // 12 zero bytes: a literal of one zero, then a back reference copying 11 more; one point at the origin.
   const std::string lzf = std::string("\x00\x00", 2) + std::string("\x00", 1) + "";
   std::string stream;
-  stream.push_back('\x00');             // literal run of 1
-  stream.push_back('\x00');             // the byte 0
+  stream.push_back('\x00');                           // literal run of 1
+  stream.push_back('\x00');                           // the byte 0
   stream.push_back(static_cast<char>((7 << 5) | 0));  // back reference, long length
-  stream.push_back(static_cast<char>(11 - 2 - 7));      // extra length: total 11
-  stream.push_back('\x00');             // offset 0: copy the previous byte
+  stream.push_back(static_cast<char>(11 - 2 - 7));    // extra length: total 11
+  stream.push_back('\x00');                           // offset 0: copy the previous byte
   (void)lzf;
   const std::uint32_t csize = static_cast<std::uint32_t>(stream.size()), usize = 12;
   std::string body(reinterpret_cast<const char*>(&csize), 4);
@@ -122,8 +123,10 @@ TEST(SimPcd, corruptOrLyingFilesAreErrors) {
       {header("ascii", 1) + "1 2 zz\n", "not a number"},
       {header("binary", 1000000000) + binaryBody({Point3f(1, 2, 3)}), "truncated"},
       {header("binary", 2) + binaryBody({Point3f(1, 2, 3)}), "truncated"},
-      {header("binary_compressed", 1000) + std::string("\x10\0\0\0\xe0\x2e\0\0", 8) + std::string(16, '\0'), "impossible"},
-      {header("binary_compressed", 1) + std::string("\x04\0\0\0\x0c\0\0\0", 8) + std::string("\x1f\0\0\0", 4), "corrupt LZF"},
+      {header("binary_compressed", 1000) + std::string("\x10\0\0\0\xe0\x2e\0\0", 8) + std::string(16, '\0'),
+       "impossible"},
+      {header("binary_compressed", 1) + std::string("\x04\0\0\0\x0c\0\0\0", 8) + std::string("\x1f\0\0\0", 4),
+       "corrupt LZF"},
       {header("binary_compressed", 1) + std::string("\xff\0\0\0\x0c\0\0\0", 8), "truncated"},
       {header("ascii", 1, "x y z", "4 4 4", "F F I"), "TYPE F"},
       {"FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nDATA ascii\n1 2\n", "x, y and z"},

@@ -25,11 +25,13 @@ const GroundTruth& room() {
 
 Eigen::Isometry3d randomPose() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Vec3(*rc::gen::inRange(50, 551) * 0.01, *rc::gen::inRange(50, 551) * 0.01, *rc::gen::inRange(50, 251) * 0.01);
+  T.translation() =
+      Vec3(*rc::gen::inRange(50, 551) * 0.01, *rc::gen::inRange(50, 551) * 0.01, *rc::gen::inRange(50, 251) * 0.01);
   const double yaw = *rc::gen::inRange(0, 360);
   const double roll = *rc::gen::inRange(-30, 31);
-  T.linear() = (Eigen::AngleAxisd(yaw * M_PI / 180, Vec3::UnitZ()) * Eigen::AngleAxisd(roll * M_PI / 180, Vec3::UnitX()))
-                   .toRotationMatrix();
+  T.linear() =
+      (Eigen::AngleAxisd(yaw * M_PI / 180, Vec3::UnitZ()) * Eigen::AngleAxisd(roll * M_PI / 180, Vec3::UnitX()))
+          .toRotationMatrix();
   return T;
 }
 

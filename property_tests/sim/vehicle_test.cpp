@@ -36,7 +36,8 @@ TEST(SimVehicle, segmentThroughAWallReportsTheFirstCollision) {
 RC_GTEST_PROP(SimVehicle, everySampleBeforeTheCollisionIsFree, ()) {
   const GroundTruth& gt = roomWithWall();
   auto point = [] {
-    return Vec3(*rc::gen::inRange(20, 580) * 0.01, *rc::gen::inRange(20, 380) * 0.01, *rc::gen::inRange(20, 180) * 0.01);
+    return Vec3(*rc::gen::inRange(20, 580) * 0.01, *rc::gen::inRange(20, 380) * 0.01,
+                *rc::gen::inRange(20, 180) * 0.01);
   };
   Vec3 a = point(), b = point();
   if (*rc::gen::arbitrary<bool>()) {  // half the segments cross the wall at x = 3
@@ -50,7 +51,8 @@ RC_GTEST_PROP(SimVehicle, everySampleBeforeTheCollisionIsFree, ()) {
   const double len = (b - a).norm();
   const int n = static_cast<int>(std::ceil(len / (0.1 * gt.resolution())));
   bool fine_collision = false;
-  for (int i = 0; i <= n && !fine_collision; ++i) fine_collision = !gt.isSphereFree(a + (n ? double(i) / n : 1.0) * (b - a), r);
+  for (int i = 0; i <= n && !fine_collision; ++i)
+    fine_collision = !gt.isSphereFree(a + (n ? double(i) / n : 1.0) * (b - a), r);
   if (c.collision) {
     RC_ASSERT(fine_collision);
     RC_ASSERT(!gt.isSphereFree(c.first_collision, r));

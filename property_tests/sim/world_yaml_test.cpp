@@ -148,9 +148,10 @@ TEST(SimWorldYaml, startInsideOrTooCloseToAnObstacle) {
   EXPECT_NE(close.error().message.find("cylinder 0"), std::string::npos) << errorOf(close);
   WorldLoadConfig small;
   small.vehicle_radius = 0.05;
-  EXPECT_TRUE(parseWorld(std::string(kMinimal) + "obstacles:\n  - cylinder: {center: [1.3, 1], radius: 0.2, z: [0, 2]}\n",
-                         "w.yaml", "/nonexistent", small)
-                  .ok());
+  EXPECT_TRUE(
+      parseWorld(std::string(kMinimal) + "obstacles:\n  - cylinder: {center: [1.3, 1], radius: 0.2, z: [0, 2]}\n",
+                 "w.yaml", "/nonexistent", small)
+          .ok());
 }
 
 // spec: SIM-1 SIM-2
@@ -162,7 +163,8 @@ TEST(SimWorldYaml, missingAndCorruptMapFiles) {
   EXPECT_NE(missing.error().message.find("map file not found"), std::string::npos) << errorOf(missing);
   EXPECT_NE(missing.error().where.find("missing.yaml:4:"), std::string::npos) << errorOf(missing);
 
-  test::writeFile(dir, "bad.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nPOINTS 3\nDATA ascii\n1 2 3\n");
+  test::writeFile(dir, "bad.pcd",
+                  "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nPOINTS 3\nDATA ascii\n1 2 3\n");
   const Result<World> truncated = loadWorld(test::writeFile(dir, "bad_pcd.yaml", head + "bad.pcd\n"));
   ASSERT_FALSE(truncated.ok());
   EXPECT_NE(truncated.error().message.find("corrupt point cloud"), std::string::npos) << errorOf(truncated);
@@ -178,7 +180,8 @@ TEST(SimWorldYaml, missingAndCorruptMapFiles) {
 // spec: SIM-1
 TEST(SimWorldYaml, mapScaleAndTransformApplyInOrder) {
   const auto dir = test::tempDir("yaml_transform");
-  test::writeFile(dir, "p.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  test::writeFile(dir, "p.pcd",
+                  "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
   const Result<World> w = loadWorld(test::writeFile(
       dir, "t.yaml",
       "bounds: {min: [0, 0, 0], max: [40, 40, 40]}\nstart: [30, 30, 30]\nmap:\n  file: p.pcd\n  scale: 2\n"
