@@ -24,6 +24,9 @@ Status DescriptorConfig::validate() const {
     return Error{"must be in [0.01, 10000] metres, got " + std::to_string(d_max), "descriptor.d_max"};
   if (!std::isfinite(min_range) || min_range < 0.0 || min_range >= d_max)
     return Error{"must be in [0, d_max), got " + std::to_string(min_range), "descriptor.min_range"};
+  if (min_support < 1 || min_support > kMaxSupport)
+    return Error{"must be in [1, " + std::to_string(kMaxSupport) + "], got " + std::to_string(min_support),
+                 "descriptor.min_support"};
   return Ok{};
 }
 
@@ -78,7 +81,9 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
   const double d_max_sq = cfg.d_max * cfg.d_max;
   const double min_sq = std::max(cfg.min_range, kMinBearingRange) * std::max(cfg.min_range, kMinBearingRange);
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<double> min_sq_range(static_cast<std::size_t>(n), kInf);
+  const auto k = static_cast<std::size_t>(cfg.min_support);
+  // The k smallest squared ranges of each sector, ascending (k·n doubles).
+  std::vector<double> smallest(static_cast<std::size_t>(n) * k, kInf);
 
   DescriptorStats st;
   for (const Point3f& p_B : points_B) {
@@ -107,15 +112,21 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
                                    r_sq > min_sq);
     OMNITOPO_ENSURES("DESC-6", (p - R_W_B * p_B.cast<double>()).norm() <= 1e-9 * (1.0 + p.norm()));
 #endif
-    double& m = min_sq_range[static_cast<std::size_t>(j)];
-    if (r_sq < m) m = r_sq;
+    double* s = smallest.data() + static_cast<std::size_t>(j) * k;
+    if (r_sq < s[k - 1]) {
+      std::size_t i = k - 1;
+      for (; i > 0 && s[i - 1] > r_sq; --i) s[i] = s[i - 1];
+      s[i] = r_sq;
+    }
     ++st.binned;
   }
 
   const auto d_max_f = static_cast<float>(cfg.d_max);
   std::vector<float> ranges(static_cast<std::size_t>(n));
-  for (std::size_t j = 0; j < ranges.size(); ++j)
-    ranges[j] = min_sq_range[j] == kInf ? d_max_f : static_cast<float>(std::sqrt(min_sq_range[j]));
+  for (std::size_t j = 0; j < ranges.size(); ++j) {
+    const double kth = smallest[j * k + k - 1];
+    ranges[j] = kth == kInf ? d_max_f : static_cast<float>(std::sqrt(kth));
+  }
 
   DescriptorResult out{DescriptorBuilder::make(std::move(ranges), d_max_f), st};
   OMNITOPO_ENSURES("DESC-3", out.descriptor.entriesInRange());

@@ -13,6 +13,8 @@ namespace omnitopo {
 
 /// Points nearer than this horizontally (metres) have no usable bearing, whatever min_range says (DESC-4).
 inline constexpr double kMinBearingRange = 1e-6;
+/// Largest DescriptorConfig::min_support.
+inline constexpr int kMaxSupport = 8;
 
 /// Parameters of the descriptor; validate() before use.
 struct DescriptorConfig {
@@ -20,6 +22,9 @@ struct DescriptorConfig {
   double height = 0.6;      ///< h, metres: points with |p_z| < h/2 in C are kept
   double d_max = 5.0;       ///< metres, in [0.01, 10^4]: points with ‖p‖ < d_max are kept; empty sectors hold it
   double min_range = 0.01;  ///< metres: points with horizontal range ≤ this have no usable bearing (DESC-4)
+  /// k: a sector's entry is the k-th smallest range of its points (1 = the paper's minimum). k = 2 ignores a
+  /// lone outlier, which stereo depth produces and which, as a minimum, would put an obstacle at the drone.
+  int min_support = 2;
 
   /// The number of sectors n = 360/θ; meaningful only when validate() succeeds.
   int sectorCount() const;

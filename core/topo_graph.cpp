@@ -14,6 +14,7 @@ double distance(const Vec3& a, const Vec3& b) { return (a - b).norm(); }
 
 GraphConfig GraphConfig::paperLiteral() {
   GraphConfig c;
+  c.descriptor.min_support = 1;
   c.frontier = FrontierConfig::paperLiteral();
   c.visibility.rule = SightRule::Window;
   c.min_node_spacing = 0.0;

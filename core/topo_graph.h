@@ -53,7 +53,8 @@ struct GraphConfig {
   double min_node_spacing = 1.0;  ///< a candidate nearer than this to any node is dropped, metres
   std::optional<Box> bounds;      ///< exploration box: candidates outside it are dropped
 
-  /// The paper read literally: window visibility (Δθ = 10°), heading filter, midpoints, no merging or spacing.
+  /// The paper read literally: minimum depth per sector, window visibility (Δθ = 10°), heading filter,
+  /// midpoints, no merging or spacing.
   static GraphConfig paperLiteral();
   Status validate() const;
 };

@@ -6,12 +6,14 @@
 
 #include "harness/cli/atsp_command.h"
 #include "harness/cli/demo_command.h"
+#include "harness/cli/explore_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"omnitopo: UAV exploration on a sparse topological map"};
   app.require_subcommand(1);
   omnitopo::cli::registerAtspCommand(app);
   omnitopo::cli::registerDemoCommand(app);
+  omnitopo::cli::registerExploreCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -19,8 +19,9 @@ inline rc::Gen<double> genSectorDeg() {
 
 inline rc::Gen<DescriptorConfig> genDescriptorConfig() {
   return rc::gen::apply(
-      [](double deg, double h, double dmax, double minr) {
+      [](double deg, double h, double dmax, double minr, int support) {
         DescriptorConfig c;
+        c.min_support = support;
         c.sector_deg = deg;
         c.height = h;
         c.d_max = dmax;
@@ -28,7 +29,7 @@ inline rc::Gen<DescriptorConfig> genDescriptorConfig() {
         return c;
       },
       genSectorDeg(), rc::gen::element(0.3, 0.6, 1.0, 2.0), rc::gen::element(1.0, 3.0, 4.9, 5.0, 7.5),
-      rc::gen::element(0.0, 0.01, 0.2));
+      rc::gen::element(0.0, 0.01, 0.2), rc::gen::element(1, 2, 3, 8));
 }
 
 /// A point: uniform in a box, on a sector border, on the height or range limit, non-finite, or at the origin.

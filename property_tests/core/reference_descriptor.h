@@ -2,6 +2,7 @@
 // The naive reference descriptor the fast one is checked against: for every sector, a full pass over the
 // points with std::atan2. Slow and obviously right.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -17,7 +18,7 @@ inline std::vector<float> naiveRanges(const std::vector<Point3f>& points_B, cons
   const double w = 2.0 * std::numbers::pi / n;
   std::vector<float> out(static_cast<std::size_t>(n));
   for (int j = 0; j < n; ++j) {
-    double best = std::numeric_limits<double>::infinity();
+    std::vector<double> found;
     for (const Point3f& q : points_B) {
       if (!q.allFinite()) continue;
       const Eigen::Vector3d p = toVirtualFrame(R_W_B, q);
@@ -30,10 +31,12 @@ inline std::vector<float> naiveRanges(const std::vector<Point3f>& points_B, cons
       if (a < 0) a += 2 * std::numbers::pi;
       int s = static_cast<int>(std::floor(a / w));
       if (s >= n) s = 0;
-      if (s == j && r2 < best) best = r2;
+      if (s == j) found.push_back(r2);
     }
+    std::sort(found.begin(), found.end());
+    const auto k = static_cast<std::size_t>(cfg.min_support);
     out[static_cast<std::size_t>(j)] =
-        best == std::numeric_limits<double>::infinity() ? static_cast<float>(cfg.d_max) : static_cast<float>(std::sqrt(best));
+        found.size() < k ? static_cast<float>(cfg.d_max) : static_cast<float>(std::sqrt(found[k - 1]));
   }
   return out;
 }

@@ -110,6 +110,7 @@ RC_GTEST_PROP(Descriptor, everyPointCountedOnceAndNonFiniteNeverBinned, ()) {
 // spec: DESC-4
 TEST(Descriptor, pointsOnTheLimitsAreExcluded) {
   DescriptorConfig cfg;  // h = 0.6, d_max = 5, min_range = 0.01
+  cfg.min_support = 1;
   const std::vector<Point3f> pts{{1, 0, 0.3f}, {1, 0, -0.3f}, {5, 0, 0}, {0, 0, 0}, {0.005f, 0, 0}, {2, 0, 0.29f}};
   const auto r = makeDescriptor(pts, Eigen::Matrix3d::Identity(), cfg).value();
   EXPECT_EQ(r.stats.out_of_height, 2u);
@@ -127,8 +128,25 @@ TEST(Descriptor, virtualFrameUndoesAttitudeButNotPosition) {
   const Eigen::Vector3d world_dir(2, 0, 0);
   const Eigen::Vector3d body = R.transpose() * world_dir;
   const std::vector<Point3f> pts{body.cast<float>()};
-  const auto r = makeDescriptor(pts, R, DescriptorConfig{}).value();
+  DescriptorConfig cfg;
+  cfg.min_support = 1;
+  const auto r = makeDescriptor(pts, R, cfg).value();
   EXPECT_NEAR(r.descriptor[0], 2.0f, 1e-5);
+}
+
+// spec: DESC-3
+TEST(Descriptor, aLoneOutlierDoesNotBecomeTheSectorsDepth) {
+  // A wall 3 m ahead seen by five rays, and one outlier at 0.2 m in the same sector.
+  std::vector<Point3f> pts{{3.0f, 0.01f, 0}, {3.0f, 0.02f, 0.1f}, {3.0f, 0.03f, -0.1f}, {3.0f, 0.04f, 0}, {0.2f, 0.001f, 0}};
+  DescriptorConfig cfg;
+  EXPECT_EQ(cfg.min_support, 2);
+  EXPECT_NEAR(makeDescriptor(pts, Eigen::Matrix3d::Identity(), cfg).value().descriptor[0], 3.0f, 1e-4);
+  cfg.min_support = 1;  // the paper's minimum takes the outlier
+  EXPECT_NEAR(makeDescriptor(pts, Eigen::Matrix3d::Identity(), cfg).value().descriptor[0], 0.2f, 1e-5);
+  cfg.min_support = 6;  // fewer points than the support: empty
+  EXPECT_EQ(makeDescriptor(pts, Eigen::Matrix3d::Identity(), cfg).value().descriptor[0], 5.0f);
+  cfg.min_support = 0;
+  EXPECT_EQ(cfg.validate().error().where, "descriptor.min_support");
 }
 
 // spec: DESC-7

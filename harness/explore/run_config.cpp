@@ -1,0 +1,193 @@
+#include "harness/explore/run_config.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace omnitopo::explore {
+
+Status SimConfig::validate() const {
+  if (!(std::isfinite(max_sim_time_s) && max_sim_time_s > 0.0)) return Error{"must be positive", "sim.max_sim_time_s"};
+  if (!(std::isfinite(physics_step_s) && physics_step_s > 0.0 && physics_step_s <= 0.1))
+    return Error{"must be in (0, 0.1] seconds", "sim.physics_step_s"};
+  if (!(std::isfinite(progress_period_s) && progress_period_s > 0.0))
+    return Error{"must be positive", "sim.progress_period_s"};
+  return Ok{};
+}
+
+void RunConfig::setSeed(std::uint64_t seed) {
+  sensor.seed = seed;
+  explorer.global.seed = seed;
+}
+
+Status RunConfig::validate() const {
+  if (Status s = sim.validate(); !s) return s;
+  if (Status s = ground_truth.validate(); !s) return s;
+  if (Status s = sensor.validate(); !s) return s;
+  if (Status s = vehicle.validate(); !s) return s;
+  if (Status s = explorer.validate(); !s) return s;
+  if (explorer.graph.descriptor.d_max != sensor.d_max)
+    return Error{"descriptor d_max " + std::to_string(explorer.graph.descriptor.d_max) +
+                     " differs from the sensor's " + std::to_string(sensor.d_max) + " (set sensor.d_max only)",
+                 "descriptor.d_max"};
+  if (sim.physics_step_s > sensor.periodS()) return Error{"must not exceed the sensor period", "sim.physics_step_s"};
+  return Ok{};
+}
+
+RunConfig defaultRunConfig() { return RunConfig{}; }
+
+namespace {
+
+// Reads one section strictly: every key must be known; values must convert.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string name, std::string source)
+      : node_(node), name_(std::move(name)), source_(std::move(source)) {}
+
+  template <class T>
+  Section& field(const std::string& key, T& value) {
+    known_[key] = true;
+    const YAML::Node v = node_[key];
+    if (!v) return *this;
+    if (!error_) {
+      try {
+        value = v.as<T>();
+      } catch (const YAML::Exception&) {
+        error_ = Error{"cannot read '" + v.Scalar() + "' as the type this key needs", where(v.Mark(), key)};
+      }
+    }
+    return *this;
+  }
+  Section& choice(const std::string& key, const std::map<std::string, std::function<void()>>& options) {
+    known_[key] = true;
+    const YAML::Node v = node_[key];
+    if (!v || error_) return *this;
+    const std::string s = v.IsScalar() ? v.Scalar() : "";
+    const auto it = options.find(s);
+    if (it == options.end()) {
+      std::string list;
+      for (const auto& [k, f] : options) list += (list.empty() ? "" : ", ") + k;
+      error_ = Error{"'" + s + "' is not one of: " + list, where(v.Mark(), key)};
+    } else {
+      it->second();
+    }
+    return *this;
+  }
+  std::optional<Error> finish() {
+    if (error_) return error_;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!known_.count(key)) return Error{"unknown key '" + key + "'", where(kv.first.Mark(), key)};
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::string where(const YAML::Mark& m, const std::string& key) const {
+    return source_ + ":" + std::to_string(m.line + 1) + ": " + name_ + "." + key;
+  }
+  YAML::Node node_;
+  std::string name_, source_;
+  std::map<std::string, bool> known_;
+  std::optional<Error> error_;
+};
+
+}  // namespace
+
+Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string& source, RunConfig cfg) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    return Error{"malformed YAML: " + e.msg, source + ":" + std::to_string(e.mark.line + 1)};
+  }
+  if (root.IsNull()) return cfg;
+  if (!root.IsMap()) return Error{"the config must be a mapping of sections", source};
+  using SectionFill = std::function<void(Section&)>;
+  auto& ex = cfg.explorer;
+  auto& g = ex.graph;
+  bool d_max_given = false;
+  const std::map<std::string, SectionFill> sections = {
+      {"sim", [&](Section& s) {
+         s.field("max_sim_time_s", cfg.sim.max_sim_time_s).field("physics_step_s", cfg.sim.physics_step_s)
+             .field("progress_period_s", cfg.sim.progress_period_s);
+       }},
+      {"ground_truth", [&](Section& s) {
+         s.field("resolution", cfg.ground_truth.resolution).field("margin", cfg.ground_truth.margin);
+       }},
+      {"sensor", [&](Section& s) {
+         auto& c = cfg.sensor;
+         s.field("azimuth_step_deg", c.azimuth_step_deg).field("elevation_min_deg", c.elevation_min_deg)
+             .field("elevation_max_deg", c.elevation_max_deg).field("elevation_step_deg", c.elevation_step_deg)
+             .field("d_max", c.d_max).field("d_min", c.d_min).field("rate_hz", c.rate_hz).field("noise", c.noise)
+             .field("range_noise_k", c.range_noise_k).field("outlier_fraction", c.outlier_fraction)
+             .field("dropout_fraction", c.dropout_fraction).field("odometry_noise", c.odometry_noise)
+             .field("odometry_sigma_m", c.odometry_sigma_m).field("odometry_sigma_yaw_deg", c.odometry_sigma_yaw_deg);
+       }},
+      {"vehicle", [&](Section& s) { s.field("radius", cfg.vehicle.radius); }},
+      {"explorer", [&](Section& s) {
+         s.field("v_max", ex.v_max).field("a_max", ex.a_max).field("reach_radius", ex.reach_radius)
+             .field("correction_range", ex.correction_range)
+             .field("correction_confirmations", ex.correction_confirmations)
+             .field("blocked_lookahead", ex.blocked_lookahead).field("blocked_half_width", ex.blocked_half_width)
+             .field("blocked_confirmations", ex.blocked_confirmations).field("max_attempts", ex.max_attempts)
+             .field("attempt_grace_s", ex.attempt_grace_s);
+       }},
+      {"descriptor", [&](Section& s) {
+         double d_max = g.descriptor.d_max;
+         s.field("sector_deg", g.descriptor.sector_deg).field("height", g.descriptor.height)
+             .field("min_range", g.descriptor.min_range).field("d_max", d_max);
+         d_max_given = d_max != g.descriptor.d_max;
+         g.descriptor.d_max = d_max;
+       }},
+      {"frontier", [&](Section& s) {
+         auto& f = g.frontier;
+         s.field("phi_d_deg", f.phi_d_deg).field("tau_d", f.tau_d).field("max_interval_deg", f.max_interval_deg)
+             .field("clearance", f.clearance).field("min_distance", f.min_distance).field("step", f.step)
+             .field("max_shift_deg", f.max_shift_deg).field("merge_distance", f.merge_distance)
+             .choice("heading_rule", {{"off", [&] { f.heading_rule = HeadingRule::Off; }},
+                                      {"drop_containing", [&] { f.heading_rule = HeadingRule::DropContaining; }}})
+             .choice("placement", {{"clearance", [&] { f.placement = Placement::Clearance; }},
+                                   {"midpoint", [&] { f.placement = Placement::Midpoint; }}});
+       }},
+      {"visibility", [&](Section& s) {
+         auto& v = g.visibility;
+         s.field("window_deg", v.window_deg).field("corridor_half_width", v.corridor_half_width)
+             .choice("rule", {{"corridor", [&] { v.rule = SightRule::Corridor; }},
+                              {"window", [&] { v.rule = SightRule::Window; }}});
+       }},
+      {"graph", [&](Section& s) { s.field("min_node_spacing", g.min_node_spacing); }},
+      {"global", [&](Section& s) {
+         s.field("nearest_neighbour_first", ex.global.nearest_neighbour_first)
+             .field("atsp_node_limit", ex.global.atsp_node_limit);
+       }},
+  };
+  for (const auto& kv : root) {
+    const std::string name = kv.first.as<std::string>();
+    const auto it = sections.find(name);
+    const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1);
+    if (it == sections.end()) return Error{"unknown section '" + name + "'", where};
+    if (!kv.second.IsMap()) return Error{"section '" + name + "' must be a mapping", where};
+    Section s(kv.second, name, source);
+    it->second(s);
+    if (auto e = s.finish()) return *e;
+  }
+  // The descriptor sees what the sensor returns: its d_max follows the sensor unless given explicitly.
+  if (!d_max_given) g.descriptor.d_max = cfg.sensor.d_max;
+  if (Status s = cfg.validate(); !s) return Error{s.error().message, source + ": " + s.error().where};
+  return cfg;
+}
+
+Result<RunConfig> loadRunConfig(const std::string& path, RunConfig base) {
+  std::ifstream in(path);
+  if (!in) return Error{"cannot open the config file", path};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseRunConfig(ss.str(), path, std::move(base));
+}
+
+}  // namespace omnitopo::explore

@@ -1,0 +1,215 @@
+#include "planner/explorer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace omnitopo::planner {
+
+ExplorerConfig ExplorerConfig::paperLiteral() {
+  ExplorerConfig c;
+  c.graph = GraphConfig::paperLiteral();
+  c.correction_confirmations = 1;
+  c.blocked_confirmations = 0;
+  return c;
+}
+
+Status ExplorerConfig::validate() const {
+  if (Status s = graph.validate(); !s) return s;
+  if (Status s = global.validate(); !s) return s;
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(v_max)) return Error{"must be finite and positive", "explorer.v_max"};
+  if (!positive(a_max)) return Error{"must be finite and positive", "explorer.a_max"};
+  if (!positive(reach_radius)) return Error{"must be finite and positive", "explorer.reach_radius"};
+  if (!(std::isfinite(correction_range) && correction_range >= 0.0))
+    return Error{"must be finite and ≥ 0", "explorer.correction_range"};
+  if (correction_confirmations < 1) return Error{"must be at least 1", "explorer.correction_confirmations"};
+  if (blocked_confirmations < 0) return Error{"must be ≥ 0 (0: no check)", "explorer.blocked_confirmations"};
+  if (!(std::isfinite(blocked_lookahead) && blocked_lookahead >= 0.0))
+    return Error{"must be finite and ≥ 0", "explorer.blocked_lookahead"};
+  if (!(std::isfinite(blocked_half_width) && blocked_half_width >= 0.0))
+    return Error{"must be finite and ≥ 0", "explorer.blocked_half_width"};
+  if (max_attempts < 1) return Error{"must be at least 1", "explorer.max_attempts"};
+  if (!(std::isfinite(attempt_grace_s) && attempt_grace_s >= 0.0))
+    return Error{"must be finite and ≥ 0", "explorer.attempt_grace_s"};
+  return Ok{};
+}
+
+Explorer::Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::function<double()> clock)
+    : cfg_(cfg), graph_(std::move(graph)), clock_(std::move(clock)) {}
+
+Result<Explorer> Explorer::create(const ExplorerConfig& cfg, std::function<double()> clock) {
+  if (Status s = cfg.validate(); !s) return s.error();
+  if (!clock) return Error{"a clock is needed to time the modules", "explorer.clock"};
+  auto g = TopoGraph::create(cfg.graph);
+  if (!g.ok()) return g.error();
+  return Explorer(cfg, std::move(g).value(), std::move(clock));
+}
+
+NodeId Explorer::lastPassedWaypoint(double t) const {
+  NodeId passed;
+  for (const auto& [time, id] : arrivals_) {
+    if (time > t) break;
+    const Node* n = graph_.find(id);
+    if (n && n->type == NodeType::Waypoint) passed = id;
+  }
+  return passed;
+}
+
+bool Explorer::blockedAhead(const Descriptor& D, const Vec3& position, double t) const {
+  const Vec3 v = trajectory_.velocity(t);
+  if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6) return false;
+  // The rest of the straight piece being flown, up to the look-ahead.
+  const Arc* arc = nullptr;
+  for (const Arc& a : trajectory_.arcs())
+    if (a.t_start <= t && t <= a.t_start + a.duration) arc = &a;
+  if (!arc) return false;
+  Vec3 piece_end = arc->end();
+  for (const Arc& a : trajectory_.arcs())
+    if (a.t_start >= arc->t_start && a.direction == arc->direction) piece_end = a.end();
+    else if (a.t_start > arc->t_start) break;
+  const double ahead = std::min(cfg_.blocked_lookahead, (piece_end - position).norm());
+  if (ahead <= 1e-6) return false;
+  VisibilityConfig corridor = cfg_.graph.visibility;
+  corridor.rule = SightRule::Corridor;
+  corridor.corridor_half_width = cfg_.blocked_half_width;
+  const Vec3 goal = position + ahead * v.normalized();
+  return sightLine(D, graph_.geometry(), position, goal, cfg_.graph.descriptor.height, corridor) ==
+         Sight::BlockedByObstacle;
+}
+
+void Explorer::dropTarget() {
+  target_ = NodeId{};
+  invalid_streak_ = 0;
+  blocked_streak_ = 0;
+}
+
+void Explorer::failAttempt(NodeId target) {
+  if (++attempts_[target] >= cfg_.max_attempts) {
+    const Status s = graph_.removeFrontier(target);
+    OMNITOPO_ENSURES("EXPL-3", s.ok());
+    ++stats_.unreachable_removed;
+    attempts_.erase(target);
+  }
+  dropTarget();
+}
+
+void Explorer::plan(const Vec3& position, double t, Step& out) {
+  const double t1 = clock_();
+  ++stats_.replans;
+  // Continue from the current state: brake first if the vehicle is moving (EXPL-4: no velocity jump).
+  const bool moving = trajectory_.velocity(t).norm() > 0.0;
+  const Trajectory prefix = moving ? trajectory_.brakeAt(t, cfg_.a_max) : Trajectory::hold(position, t);
+  atsp::Options opt;
+  opt.now_s = clock_;
+  const auto gp = graph_.frontierCount() == 0 ? std::nullopt : planGlobal(graph_, current_, {}, cfg_.global, opt);
+  const double t2 = clock_();
+  out.timing.global_path_ms = (t2 - t1) * 1e3;
+  if (gp && gp->used_atsp) ++stats_.atsp_calls;
+  arrivals_.clear();
+  if (!gp) {
+    finished_ = graph_.frontierCount() == 0;
+    OMNITOPO_ENSURES("EXPL-1", finished_);
+    trajectory_ = prefix;
+    dropTarget();
+  } else {
+    std::vector<Vec3> points{prefix.endPosition()};
+    std::vector<NodeId> nodes{NodeId{}};
+    for (NodeId id : gp->path.nodes) {
+      const Vec3& p = graph_.find(id)->position_W;
+      if ((p - points.back()).norm() > 1e-9) {
+        points.push_back(p);
+        nodes.push_back(id);
+      }
+    }
+    auto local = Trajectory::restToRest(points, prefix.endTime(), cfg_.v_max, cfg_.a_max);
+    OMNITOPO_ENSURES("EXPL-4", local.ok());
+    trajectory_ = prefix.then(local.value());
+    // Rest times of the new part are the arrivals at points[1..], in order.
+    std::size_t k = 1;
+    for (const Arc& a : local.value().arcs())
+      if (a.a < 0.0 && k < nodes.size()) arrivals_.push_back({a.t_start + a.duration, nodes[k++]});
+    target_ = gp->target;
+    invalid_streak_ = 0;
+    blocked_streak_ = 0;
+  }
+  out.command.replanned = true;
+  out.timing.local_traj_ms = (clock_() - t2) * 1e3;
+}
+
+Result<Step> Explorer::step(const Frame& frame) {
+  const double t_begin = clock_();
+  if (!frame.T_W_B.matrix().allFinite()) return Error{"pose is not finite", "frame.T_W_B"};
+  if (!std::isfinite(frame.stamp_s) || frame.stamp_s <= last_stamp_)
+    return Error{"stamps must be finite and increase", "frame.stamp_s"};
+  auto described = makeDescriptor(frame.points_B, frame.T_W_B.linear(), cfg_.graph.descriptor);
+  if (!described.ok()) return described.error();
+  last_stamp_ = frame.stamp_s;
+  ++stats_.iterations;
+  const double t = frame.stamp_s;
+  const Vec3 position = frame.T_W_B.translation();
+  const Descriptor& D = described.value().descriptor;
+  last_descriptor_bytes_ = D.bytes();
+
+  Step out;
+  bool need_plan = false;
+  if (!graph_.start().valid()) {
+    auto r = graph_.addStart(position, D);
+    if (!r.ok()) return r.error();
+    current_ = graph_.start();
+    need_plan = true;
+  } else if (target_.valid()) {
+    const Node* goal = graph_.find(target_);
+    OMNITOPO_EXPECTS("EXPL-2", goal != nullptr && goal->type == NodeType::Frontier);
+    const double dist = (goal->position_W - position).head<2>().norm();
+    const bool at_rest = t >= trajectory_.endTime();
+    if (dist <= cfg_.reach_radius && at_rest) {
+      auto r = graph_.visit(target_, position, D);
+      if (!r.ok()) return r.error();
+      ++stats_.visits;
+      current_ = target_;
+      attempts_.erase(target_);
+      dropTarget();
+      need_plan = true;
+    } else {
+      if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
+      const bool final_leg = !arrivals_.empty() && arrivals_.back().second == target_ &&
+                             (arrivals_.size() == 1 || arrivals_[arrivals_.size() - 2].first <= t);
+      if (final_leg && dist < cfg_.correction_range) {
+        auto check = graph_.checkTarget(target_, position, D);
+        OMNITOPO_ENSURES("EXPL-2", check.ok());
+        invalid_streak_ = check.value() == TargetCheck::Invalid ? invalid_streak_ + 1 : 0;
+        if (invalid_streak_ >= cfg_.correction_confirmations) {
+          const Status s = graph_.removeFrontier(target_);
+          OMNITOPO_ENSURES("EXPL-2", s.ok());
+          ++stats_.removed_by_correction;
+          attempts_.erase(target_);
+          dropTarget();
+          need_plan = true;
+        }
+      }
+      if (!need_plan) {
+        blocked_streak_ = blockedAhead(D, position, t) ? blocked_streak_ + 1 : 0;
+        if (cfg_.blocked_confirmations > 0 && blocked_streak_ >= cfg_.blocked_confirmations) {
+          ++stats_.blocked_stops;
+          failAttempt(target_);
+          need_plan = true;
+        } else if (at_rest && t > trajectory_.endTime() + cfg_.attempt_grace_s) {
+          failAttempt(target_);
+          need_plan = true;
+        }
+      }
+    }
+  } else if (!finished_) {
+    need_plan = true;
+  }
+  out.timing.map_update_ms = (clock_() - t_begin) * 1e3;
+  if (need_plan) plan(position, t, out);
+  out.command.trajectory = trajectory_;
+  out.command.finished = finished_;
+  out.memory.graph = graph_.bytes();
+  out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]);
+  out.timing.total_ms = (clock_() - t_begin) * 1e3;
+  return out;
+}
+
+}  // namespace omnitopo::planner

@@ -1,0 +1,89 @@
+#pragma once
+// The topological explorer (paper III-IV): per frame a descriptor; at the target frontier a visit that grows
+// the graph; on the way node correction; global target selection; a rest-to-rest trajectory along the node
+// path. Spec: EXPL-1 .. EXPL-5.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "core/topo_graph.h"
+#include "planner/exploration_policy.h"
+#include "planner/global_planner.h"
+
+namespace omnitopo::planner {
+
+/// Everything the explorer needs; validate() before use.
+struct ExplorerConfig {
+  GraphConfig graph;
+  GlobalPlannerConfig global;
+  double v_max = 2.0;              ///< m/s
+  double a_max = 2.0;              ///< m/s²
+  double reach_radius = 0.3;       ///< a target this near (horizontally) is visited, metres
+  double correction_range = 3.0;   ///< node correction judges targets nearer than this, metres
+  int correction_confirmations = 3;  ///< consecutive Invalid verdicts before a target is removed
+  double blocked_lookahead = 1.5;  ///< an obstacle this near on the way ahead stops the vehicle, metres
+  double blocked_half_width = 0.2; ///< corridor for that check, metres (vehicle radius plus margin)
+  int blocked_confirmations = 3;   ///< consecutive blocked frames before the vehicle stops and re-plans
+  int max_attempts = 3;            ///< a target not reached after this many attempts is removed
+  double attempt_grace_s = 3.0;    ///< an attempt fails when the trajectory ended this long ago, seconds
+
+  /// The paper read literally (GraphConfig::paperLiteral, no blocked check).
+  static ExplorerConfig paperLiteral();
+  Status validate() const;
+};
+
+/// Counts a report prints.
+struct ExplorerStats {
+  std::size_t iterations = 0;
+  std::size_t visits = 0;
+  std::size_t replans = 0;
+  std::size_t atsp_calls = 0;
+  std::size_t removed_by_correction = 0;
+  std::size_t unreachable_removed = 0;
+  std::size_t blocked_stops = 0;
+};
+
+/// The topological exploration policy ("topo").
+class Explorer : public ExplorationPolicy {
+ public:
+  /// clock: monotonic seconds, used only to time the modules (never to decide anything).
+  static Result<Explorer> create(const ExplorerConfig& cfg, std::function<double()> clock);
+
+  Result<Step> step(const Frame& frame) override;
+  std::string name() const override { return "topo"; }
+
+  const TopoGraph& graph() const { return graph_; }
+  const ExplorerStats& stats() const { return stats_; }
+  /// The target frontier being flown to, if any.
+  NodeId target() const { return target_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+  const ExplorerConfig& config() const { return cfg_; }
+
+ private:
+  Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::function<double()> clock);
+  NodeId lastPassedWaypoint(double t) const;
+  void plan(const Vec3& position, double t, Step& out);
+  bool blockedAhead(const Descriptor& D, const Vec3& position, double t) const;
+  void failAttempt(NodeId target);
+  void dropTarget();
+
+  ExplorerConfig cfg_;
+  TopoGraph graph_;
+  std::function<double()> clock_;
+  NodeId current_;                      // the last node the vehicle stood at (visited or passed)
+  NodeId target_;
+  Trajectory trajectory_ = Trajectory::hold(Vec3::Zero(), 0.0);
+  std::vector<std::pair<double, NodeId>> arrivals_;  // when the trajectory comes to rest at each path node
+  std::map<NodeId, int> attempts_;
+  int invalid_streak_ = 0;
+  int blocked_streak_ = 0;
+  double last_stamp_ = -1e300;
+  bool finished_ = false;
+  ExplorerStats stats_;
+  std::size_t last_descriptor_bytes_ = 0;
+};
+
+}  // namespace omnitopo::planner

@@ -1,0 +1,37 @@
+#pragma once
+// Global target selection (paper IV-E): the nearest frontier directly joined to the current node, else the
+// first frontier of an open ATSP tour over all reachable frontiers, with shortest-path costs on the graph.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/topo_graph.h"
+#include "planner/graph_search.h"
+#include "solvers/atsp/problem.h"
+
+namespace omnitopo::planner {
+
+/// How the next target is chosen.
+struct GlobalPlannerConfig {
+  bool nearest_neighbour_first = true;  ///< the paper's shortcut: a directly joined frontier wins at once
+  std::uint64_t atsp_node_limit = 20'000;  ///< branch-and-bound nodes before the tour is taken as it is
+  std::uint64_t seed = 1;
+  Status validate() const;
+};
+
+/// The chosen target and how to get there.
+struct GlobalPlan {
+  NodeId target;
+  GraphPath path;              ///< node path from the current node to the target
+  std::vector<NodeId> tour;    ///< the ATSP order of frontiers (empty when the shortcut chose)
+  bool used_atsp = false;
+  bool proven_optimal = false;  ///< the ATSP tour is optimal (when used)
+};
+
+/// The next target from `current` (a live node), skipping frontiers in `excluded`; nullopt when no
+/// reachable frontier is left. `now_s` (optional) bounds the ATSP by time_limit_s.
+std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const std::vector<NodeId>& excluded,
+                                     const GlobalPlannerConfig& cfg, const atsp::Options& atsp_options = {});
+
+}  // namespace omnitopo::planner

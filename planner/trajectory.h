@@ -1,0 +1,59 @@
+#pragma once
+// Trajectories the vehicle flies: straight constant-acceleration arcs. The reference local motion (paper IV-E
+// before the optimised planner) goes through the corners of a node path with a time-optimal rest-to-rest
+// profile under v_max and a_max; a trajectory can be cut at any time and brought to rest at a_max. Heading is
+// fixed at 0.
+
+#include <cstddef>
+#include <vector>
+
+#include "core/frame.h"
+#include "core/result.h"
+
+namespace omnitopo::planner {
+
+/// Motion along a straight line at constant acceleration: p(τ) = origin + (v0 τ + ½ a τ²) u, 0 ≤ τ ≤ duration.
+struct Arc {
+  Vec3 origin = Vec3::Zero();
+  Vec3 direction = Vec3::UnitX();  ///< unit vector
+  double t_start = 0.0;            ///< seconds
+  double duration = 0.0;           ///< seconds, ≥ 0
+  double v0 = 0.0;                 ///< speed along direction at t_start, m/s, ≥ 0
+  double a = 0.0;                  ///< signed acceleration along direction, m/s²
+  double distance(double tau) const { return v0 * tau + 0.5 * a * tau * tau; }
+  double speed(double tau) const { return v0 + a * tau; }
+  Vec3 end() const { return origin + distance(duration) * direction; }
+};
+
+/// A time-parameterised path made of arcs; before its start and after its end it rests at its ends.
+class Trajectory {
+ public:
+  /// Resting at p from time t0 on.
+  static Trajectory hold(const Vec3& p, double t0);
+  /// Through every point (≥ 1, finite) from rest to rest at each, from time t0; v_max, a_max > 0.
+  static Result<Trajectory> restToRest(const std::vector<Vec3>& points, double t0, double v_max, double a_max);
+  /// This trajectory up to time t, then braking at a_max along its direction of motion to rest.
+  Trajectory brakeAt(double t, double a_max) const;
+  /// This trajectory followed by `next`, which must start where and when this one ends, at rest.
+  Trajectory then(const Trajectory& next) const;
+
+  double startTime() const { return t0_; }
+  double endTime() const { return arcs_.empty() ? t0_ : arcs_.back().t_start + arcs_.back().duration; }
+  Vec3 startPosition() const { return start_; }
+  Vec3 endPosition() const { return arcs_.empty() ? start_ : arcs_.back().end(); }
+  Vec3 position(double t) const;
+  Vec3 velocity(double t) const;
+  Vec3 acceleration(double t) const;
+  const std::vector<Arc>& arcs() const { return arcs_; }
+  /// Length of the path, metres.
+  double length() const;
+  std::size_t bytes() const { return arcs_.capacity() * sizeof(Arc); }
+
+ private:
+  const Arc* arcAt(double t) const;
+  double t0_ = 0.0;
+  Vec3 start_ = Vec3::Zero();
+  std::vector<Arc> arcs_;
+};
+
+}  // namespace omnitopo::planner
