@@ -132,5 +132,30 @@ int main(int argc, char** argv) {
     std::printf("| %zu | %.3f | %.3f | %.3f | %s | %d/5 | %.2f |\n", n, median(hc), median(ho), median(so),
                 solver.c_str(), proven, worst_gap);
   }
+
+  std::printf("\nsmall random instances (the frontier case), closed tour: heuristic against Held-Karp's optimum,\n"
+              "20 instances each (instance seed = heuristic seed); times are medians in ms\n\n");
+  std::printf("| n | heuristic hits | heuristic worst gap %% | heuristic mean gap %% | heuristic median time | "
+              "Held-Karp median time |\n|---|---|---|---|---|---|\n");
+  for (std::size_t n : {8, 10, 12}) {
+    std::vector<double> th, te;
+    int hits = 0;
+    double worst = 0.0, sum = 0.0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const auto m = randomMatrix(n, seed + 100);
+      atsp::Options o;
+      o.seed = seed;
+      Result<atsp::Solution> h = Error{"", ""}, e = Error{"", ""};
+      th.push_back(timeMs([&] { h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), o); }));
+      te.push_back(timeMs([&] { e = atsp::solveHeldKarp(m, atsp::Mode::closed(0), o); }));
+      const double gap = e.value().cost > 0 ? 100.0 * static_cast<double>(h.value().cost - e.value().cost) /
+                                                  static_cast<double>(e.value().cost)
+                                            : 0.0;
+      hits += h.value().cost == e.value().cost ? 1 : 0;
+      worst = std::max(worst, gap);
+      sum += gap;
+    }
+    std::printf("| %zu | %d/20 | %.2f | %.2f | %.3f | %.3f |\n", n, hits, worst, sum / 20.0, median(th), median(te));
+  }
   return 0;
 }

@@ -404,7 +404,7 @@ class Search {
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
 std::uint64_t defaultKicks(std::size_t n) {
-  return n <= 12 ? 6 * static_cast<std::uint64_t>(n) : 2000;
+  return n <= 12 ? 4 * static_cast<std::uint64_t>(n) : 2000;
 }
 
 namespace detail {

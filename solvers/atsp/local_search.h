@@ -17,7 +17,7 @@ namespace omnitopo::atsp {
 /// Local search's guarantees: heuristic, anytime (a time/kick limit returns its best tour).
 Guarantees localSearchGuarantees();
 
-/// Kicks used when options.max_kicks == 0: 6n for n <= 12 (the sub-0.1 ms frontier case), 2000 above.
+/// Kicks used when options.max_kicks == 0: 4n for n <= 12 (the sub-0.1 ms frontier case), 2000 above.
 std::uint64_t defaultKicks(std::size_t n);
 
 /// Best order found by iterated local search. lower_bound is the assignment bound; proven_optimal only
