@@ -273,12 +273,14 @@ Result<TargetCheck> TopoGraph::checkTarget(NodeId target, const Vec3& position_W
   if (!t) return Error{"no such node (never added, or removed)", idText(target)};
   if (Status s = checkPosition(position_W, "check position"); !s) return s.error();
   if (Status s = checkDescriptor(D, "check descriptor"); !s) return s.error();
-  const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, cfg_.visibility);
-  // An invalid target has a real return nearer than the target plus the corridor's half-width.
+  VisibilityConfig thin = cfg_.visibility;
+  thin.corridor_half_width = cfg_.visibility.target_check_half_width;
+  const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, thin);
+  // An invalid target has a real return nearer than the target plus the check's half-width.
   const double r = (t->position_W - position_W).head<2>().norm();
   OMNITOPO_ENSURES("VIS-4", sight != Sight::BlockedByObstacle ||
                                 std::any_of(D.ranges().begin(), D.ranges().end(), [&](float d) {
-                                  return d < D.dMax() && d < r + cfg_.visibility.corridor_half_width + 1e-9;
+                                  return d < D.dMax() && d < r + thin.corridor_half_width + 1e-9;
                                 }));
   return sight == Sight::BlockedByObstacle ? TargetCheck::Invalid : TargetCheck::Valid;
 }

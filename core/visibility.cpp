@@ -14,6 +14,9 @@ Status VisibilityConfig::validate() const {
   if (!std::isfinite(corridor_half_width) || corridor_half_width < 0.0 || corridor_half_width > 10.0)
     return Error{"must be in [0, 10] metres, got " + std::to_string(corridor_half_width),
                  "visibility.corridor_half_width"};
+  if (!std::isfinite(target_check_half_width) || target_check_half_width < 0.0 || target_check_half_width > 10.0)
+    return Error{"must be in [0, 10] metres, got " + std::to_string(target_check_half_width),
+                 "visibility.target_check_half_width"};
   return Ok{};
 }
 

@@ -84,6 +84,7 @@ void Explorer::dropTarget() {
 }
 
 void Explorer::failAttempt(NodeId target) {
+  OMNITOPO_EXPECTS("EXPL-3", graph_.find(target) != nullptr);
   if (++attempts_[target] >= cfg_.max_attempts) {
     const Status s = graph_.removeFrontier(target);
     OMNITOPO_ENSURES("EXPL-3", s.ok());
@@ -99,6 +100,8 @@ void Explorer::plan(const Vec3& position, double t, Step& out) {
   // Continue from the current state: brake first if the vehicle is moving (EXPL-4: no velocity jump).
   const bool moving = trajectory_.velocity(t).norm() > 0.0;
   const Trajectory prefix = moving ? trajectory_.brakeAt(t, cfg_.a_max) : Trajectory::hold(position, t);
+  const Vec3 expected_p = moving ? trajectory_.position(t) : position;
+  const Vec3 expected_v = moving ? trajectory_.velocity(t) : Vec3::Zero();
   atsp::Options opt;
   opt.now_s = clock_;
   const auto gp = graph_.frontierCount() == 0 ? std::nullopt : planGlobal(graph_, current_, {}, cfg_.global, opt);
@@ -124,6 +127,8 @@ void Explorer::plan(const Vec3& position, double t, Step& out) {
     auto local = Trajectory::restToRest(points, prefix.endTime(), cfg_.v_max, cfg_.a_max);
     OMNITOPO_ENSURES("EXPL-4", local.ok());
     trajectory_ = prefix.then(local.value());
+    OMNITOPO_ENSURES("EXPL-4", (trajectory_.position(t) - expected_p).norm() < 1e-9 &&
+                                   (trajectory_.velocity(t) - expected_v).norm() < 1e-9);
     // Rest times of the new part are the arrivals at points[1..], in order.
     std::size_t k = 1;
     for (const Arc& a : local.value().arcs())
@@ -143,6 +148,7 @@ Result<Step> Explorer::step(const Frame& frame) {
     return Error{"stamps must be finite and increase", "frame.stamp_s"};
   auto described = makeDescriptor(frame.points_B, frame.T_W_B.linear(), cfg_.graph.descriptor);
   if (!described.ok()) return described.error();
+  OMNITOPO_EXPECTS("EXPL-5", frame.stamp_s > last_stamp_);
   last_stamp_ = frame.stamp_s;
   ++stats_.iterations;
   const double t = frame.stamp_s;
@@ -206,6 +212,7 @@ Result<Step> Explorer::step(const Frame& frame) {
   if (need_plan) plan(position, t, out);
   out.command.trajectory = trajectory_;
   out.command.finished = finished_;
+  OMNITOPO_ENSURES("EXPL-1", !finished_ || graph_.frontierCount() == 0);
   out.memory.graph = graph_.bytes();
   out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]);
   out.timing.total_ms = (clock_() - t_begin) * 1e3;

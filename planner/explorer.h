@@ -22,11 +22,12 @@ struct ExplorerConfig {
   double v_max = 2.0;              ///< m/s
   double a_max = 2.0;              ///< m/s²
   double reach_radius = 0.3;       ///< a target this near (horizontally) is visited, metres
-  double correction_range = 3.0;   ///< node correction judges targets nearer than this, metres
-  int correction_confirmations = 3;  ///< consecutive Invalid verdicts before a target is removed
-  double blocked_lookahead = 1.5;  ///< an obstacle this near on the way ahead stops the vehicle, metres
-  double blocked_half_width = 0.2; ///< corridor for that check, metres (vehicle radius plus margin)
-  int blocked_confirmations = 3;   ///< consecutive blocked frames before the vehicle stops and re-plans
+  double correction_range = 5.0;   ///< node correction judges targets nearer than this, metres (braking from
+                                   ///< 2 m/s at 2 m/s² takes 1 m: judge early)
+  int correction_confirmations = 2;  ///< consecutive Invalid verdicts before a target is removed
+  double blocked_lookahead = 2.0;  ///< an obstacle this near on the way ahead stops the vehicle, metres
+  double blocked_half_width = 0.15; ///< corridor for that check, metres (the vehicle's radius)
+  int blocked_confirmations = 2;   ///< consecutive blocked frames before the vehicle stops and re-plans
   int max_attempts = 3;            ///< a target not reached after this many attempts is removed
   double attempt_grace_s = 3.0;    ///< an attempt fails when the trajectory ended this long ago, seconds
 

@@ -72,7 +72,7 @@ Trajectory Trajectory::brakeAt(double t, double a_max) const {
 }
 
 Trajectory Trajectory::then(const Trajectory& next) const {
-  OMNITOPO_EXPECTS("PLAN-3", std::abs(next.t0_ - endTime()) < 1e-9 && (next.start_ - endPosition()).norm() < 1e-6);
+  OMNITOPO_EXPECTS("EXPL-4", std::abs(next.t0_ - endTime()) < 1e-9 && (next.start_ - endPosition()).norm() < 1e-6);
   Trajectory out = *this;
   out.arcs_.insert(out.arcs_.end(), next.arcs_.begin(), next.arcs_.end());
   return out;

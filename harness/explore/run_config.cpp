@@ -38,7 +38,14 @@ Status RunConfig::validate() const {
   return Ok{};
 }
 
-RunConfig defaultRunConfig() { return RunConfig{}; }
+RunConfig defaultRunConfig() {
+  RunConfig c;
+  // Point-cloud maps (darpa_tunnel.pcd) are sparse surfaces: one cell per point leaves holes the coverage
+  // flood fill leaks through (1578 of 1680 m³ "reachable" instead of the tunnel's 329 m³). Each point marks
+  // the cells within 0.1 m instead; primitives and meshes are unaffected.
+  c.ground_truth.point_radius = 0.1;
+  return c;
+}
 
 namespace {
 
@@ -117,7 +124,8 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("progress_period_s", cfg.sim.progress_period_s);
        }},
       {"ground_truth", [&](Section& s) {
-         s.field("resolution", cfg.ground_truth.resolution).field("margin", cfg.ground_truth.margin);
+         s.field("resolution", cfg.ground_truth.resolution).field("margin", cfg.ground_truth.margin)
+             .field("point_radius", cfg.ground_truth.point_radius);
        }},
       {"sensor", [&](Section& s) {
          auto& c = cfg.sensor;
@@ -157,6 +165,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
       {"visibility", [&](Section& s) {
          auto& v = g.visibility;
          s.field("window_deg", v.window_deg).field("corridor_half_width", v.corridor_half_width)
+             .field("target_check_half_width", v.target_check_half_width)
              .choice("rule", {{"corridor", [&] { v.rule = SightRule::Corridor; }},
                               {"window", [&] { v.rule = SightRule::Window; }}});
        }},

@@ -34,7 +34,8 @@ struct RunConfig {
   Status validate() const;
 };
 
-/// The defaults, with the paper's limits (v_max 2 m/s, a_max 2 m/s²).
+/// The defaults, with the paper's limits (v_max 2 m/s, a_max 2 m/s²); point-cloud map points mark the cells
+/// within 0.1 m (ground_truth.point_radius), so that a sparse scanned surface is closed.
 RunConfig defaultRunConfig();
 
 /// Reads a YAML config over the defaults: sections sim, ground_truth, sensor, vehicle, explorer, descriptor,

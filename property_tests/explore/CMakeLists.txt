@@ -1,0 +1,6 @@
+add_executable(test_explore_e2e test_explore_e2e.cpp)
+target_link_libraries(test_explore_e2e PRIVATE omnitopo_explore GTest::gtest_main)
+gtest_discover_tests(test_explore_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+add_executable(test_run_config test_run_config.cpp)
+target_link_libraries(test_run_config PRIVATE omnitopo_explore GTest::gtest_main)
+gtest_discover_tests(test_run_config DISCOVERY_TIMEOUT 60)

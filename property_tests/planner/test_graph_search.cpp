@@ -1,0 +1,41 @@
+// A* and Dijkstra on the topological graph (spec/planner.md PLAN-1).
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include "planner/graph_search.h"
+#include "property_tests/planner/random_graph.h"
+
+using namespace omnitopo;
+using namespace omnitopo::planner;
+
+// spec: PLAN-1
+RC_GTEST_PROP(GraphSearch, aStarCostEqualsDijkstraAndFollowsEdges, ()) {
+  const TopoGraph g = omnitopo::testing::randomGraph(25);
+  const auto ids = g.nodeIds();
+  const NodeId a = *rc::gen::elementOf(ids), b = *rc::gen::elementOf(ids);
+  const auto d = distancesFrom(g, a);
+  const auto path = shortestPath(g, a, b);
+  RC_ASSERT(path.has_value());  // GRAPH-5: everything is reachable
+  RC_ASSERT(path->nodes.front() == a);
+  RC_ASSERT(path->nodes.back() == b);
+  double sum = 0.0;
+  for (std::size_t k = 1; k < path->nodes.size(); ++k) {
+    const Node* n = g.find(path->nodes[k - 1]);
+    const auto e = std::find_if(n->adjacent.begin(), n->adjacent.end(),
+                                [&](const Edge& x) { return x.to == path->nodes[k]; });
+    RC_ASSERT(e != n->adjacent.end());
+    sum += e->cost;
+  }
+  RC_ASSERT(std::abs(sum - path->cost) < 1e-9);
+  RC_ASSERT(std::abs(path->cost - d[b.value]) < 1e-9);
+}
+
+// spec: PLAN-1
+TEST(GraphSearch, unknownNodesHaveNoPath) {
+  GraphConfig cfg;
+  TopoGraph g = TopoGraph::create(cfg).value();
+  EXPECT_FALSE(shortestPath(g, NodeId{0}, NodeId{1}).has_value());
+  const auto d = distancesFrom(g, NodeId{3});
+  EXPECT_TRUE(d.empty());
+}
