@@ -15,7 +15,7 @@ namespace omnitopo::planner {
 /// How the next target is chosen.
 struct GlobalPlannerConfig {
   bool nearest_neighbour_first = true;  ///< the paper's shortcut: a directly joined frontier wins at once
-  std::uint64_t atsp_node_limit = 20'000;  ///< branch-and-bound nodes before the tour is taken as it is
+  std::uint64_t atsp_node_limit = 1'000;  ///< branch-and-bound nodes before the tour is taken as it is
   std::uint64_t seed = 1;
   Status validate() const;
 };
