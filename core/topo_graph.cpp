@@ -299,6 +299,13 @@ std::vector<NodeId> TopoGraph::frontierIds() const {
   return out;
 }
 
+std::vector<Vec3> TopoGraph::removedPositions() const {
+  std::vector<Vec3> out;
+  for (const Node& n : nodes_)
+    if (!alive_[n.id.value]) out.push_back(n.position_W);
+  return out;
+}
+
 std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
   return index_.within(p, radius, [&](NodeId i) { return nodes_[i.value].position_W; });
 }

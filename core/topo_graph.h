@@ -108,6 +108,8 @@ class TopoGraph {
   std::vector<NodeId> nodeIds() const;
   /// Live frontier ids, ascending.
   std::vector<NodeId> frontierIds() const;
+  /// Where the removed nodes were (for plots), in id order.
+  std::vector<Vec3> removedPositions() const;
   /// Live nodes within radius of p, ascending (spatial index).
   std::vector<NodeId> nodesWithin(const Vec3& p, double radius) const;
 

@@ -145,6 +145,7 @@ Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const
     for (const Edge& e : n.adjacent)
       if (e.to > id) map.edges.push_back({xy(n.position_W), xy(g.find(e.to)->position_W)});
   }
+  for (const Vec3& p : g.removedPositions()) map.removed.push_back(xy(p));
   map.start = xy(world.start);
   if (rec.first_collision) map.collisions.push_back(xy(*rec.first_collision));
   return report::drawTopDownMap(map, dir + "/map.png");

@@ -167,6 +167,7 @@ struct Remove : Cmd {
     apply(next);
     compare(next, s.graph);
     if (r.ok()) RC_ASSERT(!s.graph.removeFrontier(NodeId{id}).ok());  // GRAPH-6: gone for good
+    RC_ASSERT(s.graph.removedPositions().size() == s.graph.removedCount());
   }
   void show(std::ostream& os) const override { os << "Remove(" << id << ")"; }
 };
