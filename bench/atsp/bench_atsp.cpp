@@ -57,8 +57,9 @@ int main(int argc, char** argv) {
   });
   std::printf("exact: time limit %.0f s per instance (steady_clock); heuristic: default options, seeds 1-5\n\n",
               exact_limit_s);
-  std::printf("| instance | n | optimum | exact solver | exact time (ms) | exact result | heuristic hits | "
-              "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) |\n");
+  std::printf(
+      "| instance | n | optimum | exact solver | exact time (ms) | exact result | heuristic hits | "
+      "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& path : files) {
     const auto inst = tsplib::load(path.string());
@@ -98,15 +99,17 @@ int main(int argc, char** argv) {
       gaps.push_back(gap);
       hits += h.value().cost == opt ? 1 : 0;
     }
-    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f |\n", inst.value().name.c_str(), m.size(),
-                static_cast<long long>(opt), ex ? ex.value().solver.c_str() : "-", ex_ms, ex_result.c_str(), hits,
-                *std::max_element(gaps.begin(), gaps.end()), median(gaps), median(times));
+    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f |\n", inst.value().name.c_str(),
+                m.size(), static_cast<long long>(opt), ex ? ex.value().solver.c_str() : "-", ex_ms, ex_result.c_str(),
+                hits, *std::max_element(gaps.begin(), gaps.end()), median(gaps), median(times));
   }
 
-  std::printf("\nrandom asymmetric instances, costs uniform in [0, 1000), 5 instances/seeds each, closed tour and\n"
-              "open path from node 0 (the planner's case); times are medians in ms\n\n");
-  std::printf("| n | heuristic closed | heuristic open | solve() open | solve() solver | solve() proven | "
-              "heuristic gap to solve() %% (worst) |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\nrandom asymmetric instances, costs uniform in [0, 1000), 5 instances/seeds each, closed tour and\n"
+      "open path from node 0 (the planner's case); times are medians in ms\n\n");
+  std::printf(
+      "| n | heuristic closed | heuristic open | solve() open | solve() solver | solve() proven | "
+      "heuristic gap to solve() %% (worst) |\n|---|---|---|---|---|---|---|\n");
   for (std::size_t n : {8, 10, 12, 20, 50, 100}) {
     std::vector<double> hc, ho, so;
     int proven = 0;
@@ -133,10 +136,12 @@ int main(int argc, char** argv) {
                 solver.c_str(), proven, worst_gap);
   }
 
-  std::printf("\nsmall random instances (the frontier case), closed tour: heuristic against Held-Karp's optimum,\n"
-              "20 instances each (instance seed = heuristic seed); times are medians in ms\n\n");
-  std::printf("| n | heuristic hits | heuristic worst gap %% | heuristic mean gap %% | heuristic median time | "
-              "Held-Karp median time |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "\nsmall random instances (the frontier case), closed tour: heuristic against Held-Karp's optimum,\n"
+      "20 instances each (instance seed = heuristic seed); times are medians in ms\n\n");
+  std::printf(
+      "| n | heuristic hits | heuristic worst gap %% | heuristic mean gap %% | heuristic median time | "
+      "Held-Karp median time |\n|---|---|---|---|---|---|\n");
   for (std::size_t n : {8, 10, 12}) {
     std::vector<double> th, te;
     int hits = 0;

@@ -24,7 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<float> ranges;
   for (int j = 0; j < n; ++j) {
     const std::uint8_t mode = in.take<std::uint8_t>();
-    ranges.push_back(mode < 200 ? d_max * static_cast<float>(mode + 1) / 200.0f : mode < 250 ? d_max : in.take<float>());
+    ranges.push_back(mode < 200   ? d_max * static_cast<float>(mode + 1) / 200.0f
+                     : mode < 250 ? d_max
+                                  : in.take<float>());
   }
   auto D = Descriptor::fromRanges(ranges, d_max);
   if (!D.ok() || !cfg.validate().ok()) return 0;

@@ -68,8 +68,7 @@ void registerAtspCommand(CLI::App& app) {
   cmd->add_option("--time-limit", args->time_limit_s, "time budget in seconds (default: none)")
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--seed", args->seed, "seed of the heuristic");
-  cmd->add_option("--node-limit", args->node_limit, "branch-and-bound node limit")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--node-limit", args->node_limit, "branch-and-bound node limit")->check(CLI::PositiveNumber);
   cmd->callback([args] { runAtsp(*args); });
 }
 

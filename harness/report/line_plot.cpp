@@ -22,9 +22,7 @@ constexpr Rgb kGrid{0.90, 0.90, 0.90};
 constexpr int kMinSide = 200;
 constexpr int kMaxSide = 10000;
 
-std::string seriesName(const Series& s, std::size_t i) {
-  return "series[" + std::to_string(i) + "] '" + s.name + "'";
-}
+std::string seriesName(const Series& s, std::size_t i) { return "series[" + std::to_string(i) + "] '" + s.name + "'"; }
 
 Status checkRange(const std::optional<AxisRange>& r, const char* field) {
   if (!r) return Ok{};
@@ -74,9 +72,7 @@ struct Axes {
   double py(double v) const { return frame.bottom - (v - y.min) / (y.max - y.min) * (frame.bottom - frame.top); }
 };
 
-Rgb colourOf(const LinePlot& plot, std::size_t i) {
-  return plot.series[i].colour.value_or(paletteColour(i));
-}
+Rgb colourOf(const LinePlot& plot, std::size_t i) { return plot.series[i].colour.value_or(paletteColour(i)); }
 
 void strokeSeries(const Canvas& c, const Axes& a, const Series& s, Rgb colour) {
   cairo_t* cr = c.cr();
@@ -228,7 +224,8 @@ void drawPanel(const Canvas& c, const LinePlot& plot, double x0, double y0) {
   c.font(14.0);
   c.text(plot.x_label, (frame.left + frame.right) / 2.0, frame.bottom + 46.0, HAlign::Centre, VAlign::Baseline);
   const double y_label_x = std::max(x0 + 20.0, frame.left - 9.0 - widest_y_label - 12.0);
-  c.text(plot.y_label, y_label_x, (frame.top + frame.bottom) / 2.0, HAlign::Centre, VAlign::Baseline, std::numbers::pi / 2.0);
+  c.text(plot.y_label, y_label_x, (frame.top + frame.bottom) / 2.0, HAlign::Centre, VAlign::Baseline,
+         std::numbers::pi / 2.0);
 
   // Curves, clipped to the frame.
   cairo_save(cr);
@@ -247,8 +244,7 @@ void drawPanel(const Canvas& c, const LinePlot& plot, double x0, double y0) {
 }  // namespace
 
 Status validate(const LinePlot& plot) {
-  if (plot.width_px < kMinSide || plot.width_px > kMaxSide || plot.height_px < kMinSide ||
-      plot.height_px > kMaxSide) {
+  if (plot.width_px < kMinSide || plot.width_px > kMaxSide || plot.height_px < kMinSide || plot.height_px > kMaxSide) {
     return Error{std::to_string(plot.width_px) + " x " + std::to_string(plot.height_px) +
                      " px is outside 200..10000 px per side",
                  "width_px/height_px"};
@@ -260,8 +256,7 @@ Status validate(const LinePlot& plot) {
     if (s.name.empty()) return Error{"the name (legend entry) is empty", where + ".name"};
     if (s.x.empty() && s.y.empty()) return Error{"has no samples", where};
     if (s.x.size() != s.y.size()) {
-      return Error{"x has " + std::to_string(s.x.size()) + " samples but y has " + std::to_string(s.y.size()),
-                   where};
+      return Error{"x has " + std::to_string(s.x.size()) + " samples but y has " + std::to_string(s.y.size()), where};
     }
     if (Status st = checkValues(s.x, where + ".x"); !st) return st;
     if (Status st = checkValues(s.y, where + ".y"); !st) return st;
@@ -288,7 +283,8 @@ Status plotPanels(const std::vector<LinePlot>& panels, const std::string& png_pa
     width += panels[i].width_px;
     height = std::max(height, panels[i].height_px);
   }
-  if (width > kMaxSide) return Error{"the panels are " + std::to_string(width) + " px wide in all, over 10000", "panels"};
+  if (width > kMaxSide)
+    return Error{"the panels are " + std::to_string(width) + " px wide in all, over 10000", "panels"};
   const Canvas canvas(width, height);
   if (Status st = canvas.status(); !st) return st;
   double x0 = 0.0;

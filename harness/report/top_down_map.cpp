@@ -37,10 +37,10 @@ constexpr double kMarginLeft = 70.0;
 constexpr double kMarginRight = 24.0;
 constexpr double kMarginTopTitle = 48.0;
 constexpr double kMarginTopBare = 18.0;
-constexpr double kAxisBelow = 56.0;   // tick labels and the x label under the frame
+constexpr double kAxisBelow = 56.0;  // tick labels and the x label under the frame
 constexpr double kLegendRow = 22.0;
 constexpr double kLegendFont = 13.0;
-constexpr double kMinWidth = 560.0;   // room for the legend and title of a narrow map
+constexpr double kMinWidth = 560.0;  // room for the legend and title of a narrow map
 
 Status checkPoint(Point2 p, const std::string& where) {
   if (!std::isfinite(p.x)) return Error{std::isnan(p.x) ? "is NaN" : "is infinite", where + ".x"};
@@ -115,8 +115,8 @@ Bounds2 worldView(const TopDownMap& m, bool& content_outside_bounds) {
   content_outside_bounds = false;
   if (m.bounds) {
     const Bounds2& b = *m.bounds;
-    content_outside_bounds = content.min.x < b.min.x || content.min.y < b.min.y || content.max.x > b.max.x ||
-                             content.max.y > b.max.y;
+    content_outside_bounds =
+        content.min.x < b.min.x || content.min.y < b.min.y || content.max.x > b.max.x || content.max.y > b.max.y;
     if (!content_outside_bounds) return b;
     include(v, b.min);
     include(v, b.max);
@@ -127,7 +127,19 @@ Bounds2 worldView(const TopDownMap& m, bool& content_outside_bounds) {
 }
 
 /// A legend entry: a symbol drawn by kind and its text.
-enum class Symbol { Occupied, Free, Observed, Unknown, Trajectory, Edge, Waypoint, Frontier, Start, Removed, Collision };
+enum class Symbol {
+  Occupied,
+  Free,
+  Observed,
+  Unknown,
+  Trajectory,
+  Edge,
+  Waypoint,
+  Frontier,
+  Start,
+  Removed,
+  Collision
+};
 struct LegendEntry {
   Symbol symbol;
   std::string text;
@@ -135,7 +147,8 @@ struct LegendEntry {
 
 double pathLength(const std::vector<Point2>& path) {
   double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) length += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    length += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
   return length;
 }
 
@@ -244,8 +257,8 @@ void drawSymbol(const Canvas& c, Symbol s, double x, double y, double size) {
     case Symbol::Free:
     case Symbol::Observed:
     case Symbol::Unknown: {
-      const Rgb fill = s == Symbol::Occupied ? kOccupied
-                       : s == Symbol::Free   ? kFree
+      const Rgb fill = s == Symbol::Occupied   ? kOccupied
+                       : s == Symbol::Free     ? kFree
                        : s == Symbol::Observed ? kObserved
                                                : kUnknown;
       cairo_rectangle(cr, x - 7.0, y - 6.0, 14.0, 12.0);
@@ -494,8 +507,10 @@ Status drawTopDownMap(const TopDownMap& m, const std::string& png_path) {
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     for (std::size_t i = 0; i < m.trajectory.size(); ++i) {
       const Point2 p = v.toPixel(m.trajectory[i]);
-      if (i == 0) cairo_move_to(cr, p.x, p.y);
-      else cairo_line_to(cr, p.x, p.y);
+      if (i == 0)
+        cairo_move_to(cr, p.x, p.y);
+      else
+        cairo_line_to(cr, p.x, p.y);
     }
     cairo_stroke(cr);
   }

@@ -50,25 +50,25 @@ struct OccupancySlice {
 
 /// Everything a top-down map shows; every coordinate in world metres and finite. Empty parts are not drawn.
 struct TopDownMap {
-  std::string title;                      ///< above the map; may be empty
-  std::optional<Bounds2> bounds;          ///< world bounds (frame of the map); default: the extent of the content
-  std::optional<OccupancySlice> raster;   ///< obstacles and observed area
-  std::vector<Point2> trajectory;         ///< flown path, in time order
-  std::vector<Segment2> edges;            ///< graph edges
-  std::vector<Point2> waypoints;          ///< visited graph nodes (blue dots)
-  std::vector<Point2> frontiers;          ///< frontier graph nodes (orange dots)
-  std::optional<Point2> start;            ///< start position (black triangle)
-  std::vector<Point2> removed;            ///< nodes removed by correction or as unreachable (red crosses)
-  std::vector<Point2> collisions;         ///< where the vehicle collided (red rings)
-  int max_long_side_px = 1400;            ///< the image's longer side is at most this, 300..10000
+  std::string title;                     ///< above the map; may be empty
+  std::optional<Bounds2> bounds;         ///< world bounds (frame of the map); default: the extent of the content
+  std::optional<OccupancySlice> raster;  ///< obstacles and observed area
+  std::vector<Point2> trajectory;        ///< flown path, in time order
+  std::vector<Segment2> edges;           ///< graph edges
+  std::vector<Point2> waypoints;         ///< visited graph nodes (blue dots)
+  std::vector<Point2> frontiers;         ///< frontier graph nodes (orange dots)
+  std::optional<Point2> start;           ///< start position (black triangle)
+  std::vector<Point2> removed;           ///< nodes removed by correction or as unreachable (red crosses)
+  std::vector<Point2> collisions;        ///< where the vehicle collided (red rings)
+  int max_long_side_px = 1400;           ///< the image's longer side is at most this, 300..10000
 };
 
 /// The world-to-pixel transform of a map image: the same pixels per metre in x and y, y up.
 struct MapView {
-  Bounds2 world;           ///< the world rectangle inside the map frame, metres
-  double px_per_m = 1.0;   ///< scale, pixels per metre
-  double left_px = 0.0;    ///< image x of world.min.x
-  double top_px = 0.0;     ///< image y of world.max.y
+  Bounds2 world;          ///< the world rectangle inside the map frame, metres
+  double px_per_m = 1.0;  ///< scale, pixels per metre
+  double left_px = 0.0;   ///< image x of world.min.x
+  double top_px = 0.0;    ///< image y of world.max.y
   /// Image position (x right, y down, pixels; pixel (i, j) spans [i, i+1) x [j, j+1)) of world point p_W.
   Point2 toPixel(Point2 p_W) const;
 };

@@ -136,7 +136,8 @@ Result<Instance> parse(std::string_view text, std::string_view source) {
     if (trim(line.text).empty()) continue;
     const std::string_view key = keywordOf(line.text);
     if (key.empty())
-      return Error{"expected a KEYWORD line, found '" + std::string(trim(line.text).substr(0, 40)) + "'", at(line.number)};
+      return Error{"expected a KEYWORD line, found '" + std::string(trim(line.text).substr(0, 40)) + "'",
+                   at(line.number)};
     if (key == "EOF") break;
     if (key == "EDGE_WEIGHT_SECTION") {
       if (!dimension) return Error{"EDGE_WEIGHT_SECTION: DIMENSION must come before it", at(line.number)};
@@ -193,7 +194,8 @@ Result<Instance> parse(std::string_view text, std::string_view source) {
         return Error{"EDGE_WEIGHT_TYPE: '" + value + "' is not supported (only EXPLICIT)", at(line.number)};
       weight_type = value;
     } else if (key == "EDGE_WEIGHT_FORMAT") {
-      if (!knownFormat(value)) return Error{"EDGE_WEIGHT_FORMAT: '" + value + "' is not an explicit format", at(line.number)};
+      if (!knownFormat(value))
+        return Error{"EDGE_WEIGHT_FORMAT: '" + value + "' is not an explicit format", at(line.number)};
       format = value;
     } else if (!isHeaderKeyword(key)) {
       return Error{"unknown keyword '" + std::string(key) + "'", at(line.number)};
@@ -208,13 +210,13 @@ Result<Instance> parse(std::string_view text, std::string_view source) {
   const auto cells = cellOrder(format, n);
   if (values.size() < cells.size())
     return Error{"EDGE_WEIGHT_SECTION: " + format + " with DIMENSION " + std::to_string(n) + " (line " +
-                     std::to_string(dimension_line) + ") needs " + std::to_string(cells.size()) +
-                     " numbers, found " + std::to_string(values.size()),
+                     std::to_string(dimension_line) + ") needs " + std::to_string(cells.size()) + " numbers, found " +
+                     std::to_string(values.size()),
                  at(value_lines.empty() ? section_line : value_lines.back())};
   if (values.size() > cells.size())
     return Error{"EDGE_WEIGHT_SECTION: " + format + " with DIMENSION " + std::to_string(n) + " (line " +
-                     std::to_string(dimension_line) + ") needs " + std::to_string(cells.size()) +
-                     " numbers, found " + std::to_string(values.size()) + "; the first extra one is here",
+                     std::to_string(dimension_line) + ") needs " + std::to_string(cells.size()) + " numbers, found " +
+                     std::to_string(values.size()) + "; the first extra one is here",
                  at(value_lines[cells.size()])};
   OMNITOPO_ENSURES("TSP-2", values.size() == cells.size());
   const bool symmetric = format != "FULL_MATRIX";

@@ -3,13 +3,13 @@
 
 #include <cairo.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace omnitopo::report::test {
 
@@ -43,8 +43,8 @@ class PngProbe {
   /// Colour of pixel (x, y), image coordinates (y down); opaque images only.
   Pixel at(int x, int y) const {
     cairo_surface_flush(s_);
-    const unsigned char* row = cairo_image_surface_get_data(s_) + static_cast<std::ptrdiff_t>(y) *
-                                                                      cairo_image_surface_get_stride(s_);
+    const unsigned char* row =
+        cairo_image_surface_get_data(s_) + static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s_);
     std::uint32_t v = 0;
     std::memcpy(&v, row + 4 * x, 4);
     return {static_cast<int>((v >> 16U) & 0xffU), static_cast<int>((v >> 8U) & 0xffU), static_cast<int>(v & 0xffU)};

@@ -27,27 +27,25 @@ inline Cost bruteForce(const CostMatrix& c, const Mode& mode) {
 /// One arc cost in a mix that exercises the corners: zeros and ties, large values, unreachable pairs.
 inline rc::Gen<Cost> genArc() {
   return rc::gen::weightedOneOf<Cost>({
-      {4, rc::gen::inRange<Cost>(0, 4)},                                  // zeros and ties
-      {4, rc::gen::inRange<Cost>(0, 1000)},                               // ordinary
+      {4, rc::gen::inRange<Cost>(0, 4)},                                 // zeros and ties
+      {4, rc::gen::inRange<Cost>(0, 1000)},                              // ordinary
       {1, rc::gen::inRange<Cost>(kMaxArcCost - 1000, kMaxArcCost + 1)},  // large
-      {1, rc::gen::just(kUnreachable)},                                   // missing arc
+      {1, rc::gen::just(kUnreachable)},                                  // missing arc
   });
 }
 
 /// A random valid matrix with n in [lo, hi].
 inline rc::Gen<CostMatrix> genMatrix(std::size_t lo, std::size_t hi) {
   return rc::gen::mapcat(rc::gen::inRange(lo, hi + 1), [](std::size_t n) {
-    return rc::gen::map(rc::gen::container<std::vector<Cost>>(n * n, genArc()), [n](std::vector<Cost> v) {
-      return CostMatrix::fromRowMajor(n, std::move(v)).value();
-    });
+    return rc::gen::map(rc::gen::container<std::vector<Cost>>(n * n, genArc()),
+                        [n](std::vector<Cost> v) { return CostMatrix::fromRowMajor(n, std::move(v)).value(); });
   });
 }
 
 /// Closed or open mode with a start in [0, n).
 inline rc::Gen<Mode> genMode(std::size_t n) {
-  return rc::gen::apply(
-      [](bool open, std::size_t start) { return open ? Mode::openFrom(start) : Mode::closed(start); },
-      rc::gen::arbitrary<bool>(), rc::gen::inRange<std::size_t>(0, n));
+  return rc::gen::apply([](bool open, std::size_t start) { return open ? Mode::openFrom(start) : Mode::closed(start); },
+                        rc::gen::arbitrary<bool>(), rc::gen::inRange<std::size_t>(0, n));
 }
 
 /// The matrix with the column of `start` zeroed (every return arc free, and reachable).

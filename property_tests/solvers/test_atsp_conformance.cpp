@@ -21,7 +21,7 @@ CostMatrix randomMatrix(Lcg& g, std::size_t n) {
   std::vector<Cost> v(n * n);
   for (Cost& c : v) {
     const auto kind = g.below(10);
-    c = kind < 4 ? static_cast<Cost>(g.below(5))
+    c = kind < 4   ? static_cast<Cost>(g.below(5))
         : kind < 8 ? static_cast<Cost>(g.below(1000))
         : kind < 9 ? kMaxArcCost - static_cast<Cost>(g.below(10))
                    : kUnreachable;

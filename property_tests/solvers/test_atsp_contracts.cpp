@@ -47,7 +47,11 @@ TEST(AtspHeldKarp, refusesTablesAboveTheMemoryLimitBeforeAllocating) {
   std::vector<Cost> v(25 * 25, 1);
   const CostMatrix c = CostMatrix::fromRowMajor(25, v).value();
   EXPECT_EQ(heldKarpBytes(25), (std::size_t{1} << 24) * 24 * sizeof(Cost));
-  const auto r = solveHeldKarp(c, Mode::closed(0), [] { Options o; o.memory_limit_bytes = 1 << 20; return o; }());
+  const auto r = solveHeldKarp(c, Mode::closed(0), [] {
+    Options o;
+    o.memory_limit_bytes = 1 << 20;
+    return o;
+  }());
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().where, "held-karp");
   EXPECT_NE(r.error().message.find("memory_limit_bytes"), std::string::npos);

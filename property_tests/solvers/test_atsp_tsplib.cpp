@@ -33,7 +33,11 @@ TEST(AtspTsplib, exactProvesThePublishedOptima) {
 
 // spec: ATSP-7
 TEST(AtspTsplib, branchAndBoundStoppedByNodeLimitReportsAGap) {
-  const auto r = solveBranchAndBound(loadShared("ft53"), Mode::closed(0), [] { Options o; o.node_limit = 50; return o; }());
+  const auto r = solveBranchAndBound(loadShared("ft53"), Mode::closed(0), [] {
+    Options o;
+    o.node_limit = 50;
+    return o;
+  }());
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.value().stop, StopReason::NodeLimit);
   EXPECT_FALSE(r.value().proven_optimal);
@@ -48,10 +52,15 @@ TEST(AtspTsplib, heuristicStaysWithinOnePercentOnEverySeed) {
                         Known{"ft53", 6905}, Known{"ftv55", 1608}, Known{"ftv64", 1839}, Known{"kro124p", 36230}}) {
     const CostMatrix c = loadShared(k.name);
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      const auto r = solveLocalSearch(c, Mode::closed(0), [seed] { Options o; o.seed = seed; return o; }());
+      const auto r = solveLocalSearch(c, Mode::closed(0), [seed] {
+        Options o;
+        o.seed = seed;
+        return o;
+      }());
       ASSERT_TRUE(r.ok());
       EXPECT_GE(r.value().cost, k.optimum) << k.name;
-      EXPECT_LE(static_cast<double>(r.value().cost), 1.01 * static_cast<double>(k.optimum)) << k.name << " seed " << seed;
+      EXPECT_LE(static_cast<double>(r.value().cost), 1.01 * static_cast<double>(k.optimum))
+          << k.name << " seed " << seed;
       EXPECT_LE(r.value().lower_bound, k.optimum) << k.name;
     }
   }

@@ -12,8 +12,8 @@ std::string shared(const std::string& name) { return std::string(OMNITOPO_SHARED
 
 // spec: TSP-1 TSP-2
 TEST(Tsplib, theShippedFilesLoadWithTheirDimension) {
-  const std::pair<const char*, std::size_t> files[] = {{"br17", 17},  {"ftv33", 34}, {"ftv38", 39}, {"ftv47", 48},
-                                                       {"ft53", 53},  {"ftv55", 56}, {"ftv64", 65}, {"kro124p", 100}};
+  const std::pair<const char*, std::size_t> files[] = {{"br17", 17}, {"ftv33", 34}, {"ftv38", 39}, {"ftv47", 48},
+                                                       {"ft53", 53}, {"ftv55", 56}, {"ftv64", 65}, {"kro124p", 100}};
   for (const auto& [name, n] : files) {
     const auto r = load(shared(name));
     ASSERT_TRUE(r.ok()) << r.error().describe();
@@ -32,12 +32,18 @@ const char* kHeader3 = "NAME: t\nTYPE: ATSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXP
 // spec: TSP-2
 TEST(Tsplib, everyExplicitFormatFillsTheSameSymmetricMatrix) {
   // c(0,1)=1 c(0,2)=2 c(1,2)=3
-  const std::pair<const char*, const char*> forms[] = {
-      {"FULL_MATRIX", "0 1 2\n1 0 3\n2 3 0"}, {"UPPER_ROW", "1 2\n3"},          {"LOWER_ROW", "1\n2 3"},
-      {"UPPER_DIAG_ROW", "0 1 2\n0 3\n0"},   {"LOWER_DIAG_ROW", "0\n1 0\n2 3 0"}, {"UPPER_COL", "1\n2 3"},
-      {"LOWER_COL", "1 2\n3"},               {"UPPER_DIAG_COL", "0\n1 0\n2 3 0"}, {"LOWER_DIAG_COL", "0 1 2\n0 3\n0"}};
+  const std::pair<const char*, const char*> forms[] = {{"FULL_MATRIX", "0 1 2\n1 0 3\n2 3 0"},
+                                                       {"UPPER_ROW", "1 2\n3"},
+                                                       {"LOWER_ROW", "1\n2 3"},
+                                                       {"UPPER_DIAG_ROW", "0 1 2\n0 3\n0"},
+                                                       {"LOWER_DIAG_ROW", "0\n1 0\n2 3 0"},
+                                                       {"UPPER_COL", "1\n2 3"},
+                                                       {"LOWER_COL", "1 2\n3"},
+                                                       {"UPPER_DIAG_COL", "0\n1 0\n2 3 0"},
+                                                       {"LOWER_DIAG_COL", "0 1 2\n0 3\n0"}};
   for (const auto& [format, body] : forms) {
-    const std::string text = std::string(kHeader3) + "EDGE_WEIGHT_FORMAT: " + format + "\nEDGE_WEIGHT_SECTION\n" + body + "\nEOF\n";
+    const std::string text =
+        std::string(kHeader3) + "EDGE_WEIGHT_FORMAT: " + format + "\nEDGE_WEIGHT_SECTION\n" + body + "\nEOF\n";
     const auto r = parse(text, "f.atsp");
     ASSERT_TRUE(r.ok()) << format << ": " << r.error().describe();
     const auto& m = r.value().matrix;
@@ -68,7 +74,8 @@ TEST(Tsplib, malformedFilesGiveErrorsWithFileLineAndField) {
   // negative weight
   expectError(std::string(kHeader3) + fm + "0 -1 2\n1 0 3\n2 3 0\n", "bad.atsp:7", "EDGE_WEIGHT_SECTION");
   // missing section
-  expectError(std::string(kHeader3) + "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEOF\n", "bad.atsp:6", "EDGE_WEIGHT_SECTION: missing");
+  expectError(std::string(kHeader3) + "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEOF\n", "bad.atsp:6",
+              "EDGE_WEIGHT_SECTION: missing");
   // missing / bad DIMENSION
   expectError("NAME: t\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_SECTION\n0\n", "bad.atsp:3", "DIMENSION");
   expectError("NAME: t\nDIMENSION: -4\n", "bad.atsp:2", "DIMENSION");

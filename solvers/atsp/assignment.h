@@ -12,10 +12,10 @@
 namespace omnitopo::atsp::detail {
 
 struct Assignment {
-  std::vector<Cost> u, v;        ///< row and column potentials: w(i,j) - u[i] - v[j] >= 0 on allowed arcs
-  std::vector<int> col_of_row;   ///< assigned column of each row, -1 if none
-  std::vector<int> row_of_col;   ///< assigned row of each column, -1 if none
-  Cost value = 0;                ///< sum of w over the assigned arcs
+  std::vector<Cost> u, v;       ///< row and column potentials: w(i,j) - u[i] - v[j] >= 0 on allowed arcs
+  std::vector<int> col_of_row;  ///< assigned column of each row, -1 if none
+  std::vector<int> row_of_col;  ///< assigned row of each column, -1 if none
+  Cost value = 0;               ///< sum of w over the assigned arcs
 };
 
 /// Solves from scratch; forbidden[i*n+j] != 0 bars arc i->j (the diagonal must be forbidden).

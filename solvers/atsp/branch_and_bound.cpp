@@ -139,8 +139,10 @@ Result<Solution> solveBranchAndBound(const CostMatrix& c, const Mode& mode, cons
   // The bound: the least over nodes still open (their subtrees hold every better tour).
   Cost lower = best_cost;
   for (Cost l : stack_lb) lower = std::min(lower, l);
-  if (stop == StopReason::Completed) lower = best_cost;
-  else lower = std::max(lower, std::min(root_lb, best_cost));
+  if (stop == StopReason::Completed)
+    lower = best_cost;
+  else
+    lower = std::max(lower, std::min(root_lb, best_cost));
   Solution s = detail::finishSolution(c, mode, w, std::move(best), n == 1 ? 0 : lower);
   s.solver = "branch-and-bound";
   s.guarantees = branchAndBoundGuarantees();

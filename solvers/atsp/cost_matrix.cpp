@@ -13,8 +13,7 @@ Result<CostMatrix> CostMatrix::fromRowMajor(std::size_t n, std::vector<Cost> val
   if (n > kMaxNodes)
     return Error{"n = " + std::to_string(n) + " exceeds kMaxNodes = " + std::to_string(kMaxNodes), "n"};
   if (values.size() != n * n)
-    return Error{"expected n*n = " + std::to_string(n * n) + " values, got " + std::to_string(values.size()),
-                 "values"};
+    return Error{"expected n*n = " + std::to_string(n * n) + " values, got " + std::to_string(values.size()), "values"};
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
       Cost& c = values[i * n + j];
@@ -23,9 +22,9 @@ Result<CostMatrix> CostMatrix::fromRowMajor(std::size_t n, std::vector<Cost> val
         continue;
       }
       if (!validArc(c))
-        return Error{"cost " + std::to_string(c) + " is neither in [0, " + std::to_string(kMaxArcCost) +
-                         "] nor kUnreachable",
-                     "c(" + std::to_string(i) + "," + std::to_string(j) + ")"};
+        return Error{
+            "cost " + std::to_string(c) + " is neither in [0, " + std::to_string(kMaxArcCost) + "] nor kUnreachable",
+            "c(" + std::to_string(i) + "," + std::to_string(j) + ")"};
     }
   }
   CostMatrix m(n, std::move(values));

@@ -27,12 +27,12 @@ Result<Solution> solveHeldKarp(const CostMatrix& c, const Mode& mode, const Opti
   const std::size_t n = c.size();
   const std::size_t bytes = heldKarpBytes(n);
   if (bytes > options.memory_limit_bytes)
-    return Error{"Held-Karp needs " + (bytes == std::numeric_limits<std::size_t>::max()
-                                           ? std::string("more than 2^64")
-                                           : std::to_string(bytes)) +
-                     " bytes for n = " + std::to_string(n) + ", above memory_limit_bytes = " +
-                     std::to_string(options.memory_limit_bytes) + "; use branch-and-bound or local search",
-                 "held-karp"};
+    return Error{
+        "Held-Karp needs " +
+            (bytes == std::numeric_limits<std::size_t>::max() ? std::string("more than 2^64") : std::to_string(bytes)) +
+            " bytes for n = " + std::to_string(n) + ", above memory_limit_bytes = " +
+            std::to_string(options.memory_limit_bytes) + "; use branch-and-bound or local search",
+        "held-karp"};
   OMNITOPO_EXPECTS("ATSP-6", bytes <= options.memory_limit_bytes);
   const double t0 = detail::clockNow(options);
   const detail::WorkMatrix w = detail::makeWorkMatrix(c, mode);

@@ -28,8 +28,8 @@ class Rng {
   std::uint64_t s_;
 };
 
-constexpr int kCandidates = 6;  // candidate successors and predecessors per node (ranked by reduced cost)
-constexpr int kKickWindow = 50; // longest segment a kick moves
+constexpr int kCandidates = 6;   // candidate successors and predecessors per node (ranked by reduced cost)
+constexpr int kKickWindow = 50;  // longest segment a kick moves
 // LK steps per move: at most a (2 kMaxDepth + 1)-opt move; one continuation per level. Measured on TSPLIB
 // and random n = 8-100 (seeds 1-10, equal kicks): depth 1 (plain 3-opt) leaves 4-6% on random n = 100,
 // depth 2 (sequential 5-opt) about 1%, depth 3 about 0.6%; wider breadth cost more time than it gained.
@@ -151,13 +151,11 @@ class Search {
       others.clear();
       for (int j = 0; j < n_; ++j)
         if (j != i) others.push_back(j);
-      std::partial_sort(others.begin(), others.begin() + k, others.end(), [&](int x, int y) {
-        return rc(i, x) != rc(i, y) ? rc(i, x) < rc(i, y) : x < y;
-      });
+      std::partial_sort(others.begin(), others.begin() + k, others.end(),
+                        [&](int x, int y) { return rc(i, x) != rc(i, y) ? rc(i, x) < rc(i, y) : x < y; });
       std::copy_n(others.begin(), k, out_.begin() + static_cast<std::ptrdiff_t>(i) * k);
-      std::partial_sort(others.begin(), others.begin() + k, others.end(), [&](int x, int y) {
-        return rc(x, i) != rc(y, i) ? rc(x, i) < rc(y, i) : x < y;
-      });
+      std::partial_sort(others.begin(), others.begin() + k, others.end(),
+                        [&](int x, int y) { return rc(x, i) != rc(y, i) ? rc(x, i) < rc(y, i) : x < y; });
       std::copy_n(others.begin(), k, in_.begin() + static_cast<std::ptrdiff_t>(i) * k);
     }
   }
@@ -403,16 +401,13 @@ class Search {
 
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
-std::uint64_t defaultKicks(std::size_t n) {
-  return n <= 12 ? 4 * static_cast<std::uint64_t>(n) : 2000;
-}
+std::uint64_t defaultKicks(std::size_t n) { return n <= 12 ? 4 * static_cast<std::uint64_t>(n) : 2000; }
 
 namespace detail {
 
 std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0,
-                                             const std::vector<Cost>& u, const std::vector<Cost>& v,
-                                             Cost lower_bound, Cost* cost, std::uint64_t* kicks,
-                                             StopReason* stop) {
+                                             const std::vector<Cost>& u, const std::vector<Cost>& v, Cost lower_bound,
+                                             Cost* cost, std::uint64_t* kicks, StopReason* stop) {
   const int n = static_cast<int>(w.n);
   *kicks = 0;
   *stop = StopReason::Completed;

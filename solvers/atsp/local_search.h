@@ -30,9 +30,8 @@ struct WorkMatrix;
 /// the kicks used in *kicks. u, v: assignment potentials for candidate ranking (may be empty);
 /// stops as soon as the cost reaches `lower_bound`.
 std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0,
-                                             const std::vector<Cost>& u, const std::vector<Cost>& v,
-                                             Cost lower_bound, Cost* cost, std::uint64_t* kicks,
-                                             StopReason* stop);
+                                             const std::vector<Cost>& u, const std::vector<Cost>& v, Cost lower_bound,
+                                             Cost* cost, std::uint64_t* kicks, StopReason* stop);
 }  // namespace detail
 
 }  // namespace omnitopo::atsp

@@ -65,8 +65,8 @@ struct Solution {
   double time_s = 0.0;             ///< time used by the solver per options.now_s (0 without a clock)
   std::uint64_t nodes = 0;         ///< search nodes (B&B), DP layers (Held-Karp) or kicks (local search)
   StopReason stop = StopReason::Completed;
-  std::string solver;              ///< which method produced it ("held-karp", "branch-and-bound", ...)
-  Guarantees guarantees;           ///< what that method guarantees
+  std::string solver;     ///< which method produced it ("held-karp", "branch-and-bound", ...)
+  Guarantees guarantees;  ///< what that method guarantees
 };
 
 /// Cost of visiting `order` under `mode` (closed: with the return arc); kUnreachable if any arc is missing.

@@ -17,8 +17,7 @@ Result<Solution> solve(const CostMatrix& c, const Mode& mode, const Options& opt
 }
 
 Result<Solution> solveExact(const CostMatrix& c, const Mode& mode, const Options& options) {
-  if (c.size() <= 17 && heldKarpBytes(c.size()) <= options.memory_limit_bytes)
-    return solveHeldKarp(c, mode, options);
+  if (c.size() <= 17 && heldKarpBytes(c.size()) <= options.memory_limit_bytes) return solveHeldKarp(c, mode, options);
   return solveBranchAndBound(c, mode, options);
 }
 

@@ -13,8 +13,8 @@ namespace omnitopo::atsp::detail {
 struct WorkMatrix {
   std::size_t n = 0;
   std::size_t start = 0;
-  Cost big = 1;            ///< cost of an unreachable arc; > n * (largest finite arc)
-  std::vector<Cost> w;     ///< n*n row-major, diagonal 0 (never used)
+  Cost big = 1;         ///< cost of an unreachable arc; > n * (largest finite arc)
+  std::vector<Cost> w;  ///< n*n row-major, diagonal 0 (never used)
   Cost operator()(std::size_t i, std::size_t j) const { return w[i * n + j]; }
   /// Sum of w along the closed cycle order[0] -> ... -> order[n-1] -> order[0].
   Cost cycleCost(const std::vector<std::size_t>& order) const;
@@ -25,8 +25,8 @@ WorkMatrix makeWorkMatrix(const CostMatrix& c, const Mode& mode);
 
 /// Turns a work-matrix cycle and bound into a Solution in the caller's terms (rotated to the start, cost
 /// recomputed on c, bound translated) and checks it (ATSP-2..5).
-Solution finishSolution(const CostMatrix& c, const Mode& mode, const WorkMatrix& w,
-                        std::vector<std::size_t> cycle, Cost work_lower_bound);
+Solution finishSolution(const CostMatrix& c, const Mode& mode, const WorkMatrix& w, std::vector<std::size_t> cycle,
+                        Cost work_lower_bound);
 
 /// Time elapsed since `t0` per the injected clock (0 without one).
 double elapsed(const Options& o, double t0);
