@@ -7,5 +7,5 @@ cd "$(dirname "$0")/.."
 
 bash ci/install_deps.sh
 bash ci/build.sh checked build/checked
-ctest --test-dir build/checked -j "${JOBS:-2}" --output-on-failure
+ctest --test-dir build/checked -j "${JOBS:-2}" --output-on-failure --no-tests=error 2>&1 | tee build/checked/ctest.log
 python3 ci/traceability.py
