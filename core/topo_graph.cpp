@@ -27,6 +27,9 @@ Status GraphConfig::validate() const {
   if (Status s = visibility.validate(); !s) return s;
   if (!std::isfinite(min_node_spacing) || min_node_spacing < 0.0 || min_node_spacing > descriptor.d_max)
     return Error{"must be in [0, d_max] metres, got " + std::to_string(min_node_spacing), "graph.min_node_spacing"};
+  if (!std::isfinite(redundancy_range) || redundancy_range < 0.0 || redundancy_range > descriptor.d_max)
+    return Error{"must be in [0, d_max] metres (0: d_max), got " + std::to_string(redundancy_range),
+                 "graph.redundancy_range"};
   if (bounds && (!bounds->min.allFinite() || !bounds->max.allFinite() ||
                  !(bounds->min.array() < bounds->max.array()).all()))
     return Error{"min must be finite and below max on every axis", "graph.bounds"};
@@ -152,7 +155,8 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
 }
 
 bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
-  for (NodeId h : index_.within(p, cfg_.descriptor.d_max, [&](NodeId i) { return nodes_[i.value].position_W; })) {
+  const double range = cfg_.redundancy_range > 0.0 ? cfg_.redundancy_range : cfg_.descriptor.d_max;
+  for (NodeId h : index_.within(p, range, [&](NodeId i) { return nodes_[i.value].position_W; })) {
     const Node& hn = nodes_[h.value];
     if (h == except || hn.type != NodeType::Waypoint) continue;
     if (sightLine(hn.descriptor, geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) ==

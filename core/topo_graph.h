@@ -51,6 +51,9 @@ struct GraphConfig {
   FrontierConfig frontier;
   VisibilityConfig visibility;
   double min_node_spacing = 1.0;  ///< a candidate nearer than this to any node is dropped, metres
+  /// The redundancy filter asks waypoints within this distance (metres, ≤ d_max; 0 means d_max, the paper's).
+  /// Nearer waypoints see more reliably, and a room glimpsed through a door from afar keeps its frontier.
+  double redundancy_range = 0.0;
   std::optional<Box> bounds;      ///< exploration box: candidates outside it are dropped
 
   /// The paper read literally: minimum depth per sector, window visibility (Δθ = 10°), heading filter,

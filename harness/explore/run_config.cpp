@@ -169,7 +169,9 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .choice("rule", {{"corridor", [&] { v.rule = SightRule::Corridor; }},
                               {"window", [&] { v.rule = SightRule::Window; }}});
        }},
-      {"graph", [&](Section& s) { s.field("min_node_spacing", g.min_node_spacing); }},
+      {"graph", [&](Section& s) {
+         s.field("min_node_spacing", g.min_node_spacing).field("redundancy_range", g.redundancy_range);
+       }},
       {"global", [&](Section& s) {
          s.field("nearest_neighbour_first", ex.global.nearest_neighbour_first)
              .field("atsp_node_limit", ex.global.atsp_node_limit);
