@@ -49,7 +49,8 @@ std::size_t SpatialHash::bytes() const {
   // Each map entry is a heap node holding the key, the vector and the chain pointer.
   std::size_t b = cells_.bucket_count() * sizeof(void*);
   for (const auto& [key, ids] : cells_)
-    b += sizeof(key) + sizeof(ids) + sizeof(void*) + sizeof(std::size_t) + ids.capacity() * sizeof(NodeId);
+    b += sizeof(key) + sizeof(std::vector<NodeId>) + sizeof(void*) + sizeof(std::size_t) +
+         ids.capacity() * sizeof(NodeId);
   return b;
 }
 

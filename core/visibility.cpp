@@ -56,16 +56,34 @@ double distanceToSectorArc(const SectorGeometry& g, int j, double d, double px, 
   return std::sqrt(std::max(0.0, rho * rho + d * d - 2.0 * rho * d * o.c));
 }
 
-double arcToSegmentDistance(const SectorGeometry& g, int j, double d, double tx, double ty) {
-  OMNITOPO_EXPECTS("VIS-2", j >= 0 && j < g.size() && d >= 0.0);
-  const double r = std::hypot(tx, ty);
-  if (r == 0.0) return d;
-  if (sector_math::exactSector(tx, ty, g.size()) == j) return d <= r ? 0.0 : d - r;
-  const Offset o = nearestBorder(g, j, tx / r, ty / r);
+namespace {
+// What arcToSegmentDistance needs of the segment (0, 0)-(tx, ty), computed once per segment, not once per sector.
+struct SegmentGeometry {
+  double r;       // length
+  int sector;     // sector of (tx, ty); meaningful when r > 0
+  double ux, uy;  // unit direction; meaningful when r > 0
+  SegmentGeometry(const SectorGeometry& g, double tx, double ty) : r(std::hypot(tx, ty)), sector(0), ux(0), uy(0) {
+    if (r == 0.0) return;
+    sector = sector_math::exactSector(tx, ty, g.size());
+    ux = tx / r;
+    uy = ty / r;
+  }
+};
+
+double arcToSegmentDistance(const SectorGeometry& g, int j, double d, const SegmentGeometry& t) {
+  if (t.r == 0.0) return d;
+  if (t.sector == j) return d <= t.r ? 0.0 : d - t.r;
+  const Offset o = nearestBorder(g, j, t.ux, t.uy);
   const double proj = d * o.c;
   if (proj <= 0.0) return d;
-  if (proj < r) return d * o.s;
-  return std::sqrt(std::max(0.0, d * d + r * r - 2.0 * d * r * o.c));
+  if (proj < t.r) return d * o.s;
+  return std::sqrt(std::max(0.0, d * d + t.r * t.r - 2.0 * d * t.r * o.c));
+}
+}  // namespace
+
+double arcToSegmentDistance(const SectorGeometry& g, int j, double d, double tx, double ty) {
+  OMNITOPO_EXPECTS("VIS-2", j >= 0 && j < g.size() && d >= 0.0);
+  return arcToSegmentDistance(g, j, d, SegmentGeometry(g, tx, ty));
 }
 
 namespace {
@@ -86,9 +104,16 @@ Sight windowRule(const Descriptor& D, double dx, double dy, double r, const Visi
 
 Sight corridorRule(const Descriptor& D, const SectorGeometry& g, double dx, double dy, const VisibilityConfig& cfg) {
   bool unknown = false;
+  const SegmentGeometry t(g, dx, dy);
+  const std::vector<float>& ranges = D.ranges();
+  const double w = cfg.corridor_half_width;
   for (int j = 0; j < D.size(); ++j) {
-    if (arcToSegmentDistance(g, j, D[j], dx, dy) <= cfg.corridor_half_width) {
-      if (!D.isEmptySector(j)) return Sight::BlockedByObstacle;
+    const float d = ranges[static_cast<std::size_t>(j)];
+    // The segment lies within t.r of the origin, so an arc farther than t.r + w is farther than w from all of
+    // it; the margin keeps this skip exact under the rounding of arcToSegmentDistance.
+    if (d - t.r > w + 1e-6 * (1.0 + d)) continue;
+    if (arcToSegmentDistance(g, j, d, t) <= w) {
+      if (!(d >= D.dMax())) return Sight::BlockedByObstacle;
       unknown = true;
     }
   }
