@@ -1,0 +1,84 @@
+// `omnitopo explore` on bad input, as a user meets it: a non-zero exit and a message naming file, line, field.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun omnitopo(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string("'") + OMNITOPO_EXE + "' " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t got;
+  while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, got);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "omnitopo_explore_cli";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string kRoom = "name: room\nbounds: {min: [0, 0, 0], max: [6, 4, 2]}\n";
+
+void expectRefused(const std::string& args, const std::string& needle) {
+  const CliRun r = omnitopo(args);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
+}
+
+}  // namespace
+
+// spec: SIM-1
+TEST(ExploreCli, badWorldFilesAreClearErrors) {
+  expectRefused("explore --world " + writeFile("malformed.yaml", kRoom + "start: [1, 1\n"), "malformed.yaml:");
+  expectRefused("explore --world " + writeFile("unknown.yaml", kRoom + "start: [1, 1, 1]\ncolour: red\n"),
+                "colour");
+  expectRefused("explore --world " + writeFile("nomap.yaml", kRoom + "start: [1, 1, 1]\nmap: {file: nothing.pcd}\n"),
+                "nothing.pcd");
+  expectRefused("explore --world " + writeFile("outside.yaml", kRoom + "start: [9, 1, 1]\n"), "start");
+  expectRefused("explore --world " +
+                    writeFile("inside.yaml", kRoom + "start: [2, 2, 1]\nobstacles:\n  - box: {min: [1.5, 1.5, 0], max: [2.5, 2.5, 2]}\n"),
+                "start");
+  expectRefused("explore --world " +
+                    writeFile("inverted.yaml", "name: room\nbounds: {min: [6, 0, 0], max: [0, 4, 2]}\nstart: [1, 1, 1]\n"),
+                "bounds");
+  expectRefused("explore --world /nonexistent/world.yaml", "world.yaml");
+  expectRefused("explore --world atlantis", "atlantis");
+}
+
+// spec: EXPL-5
+TEST(ExploreCli, badConfigIsAClearErrorAndAGoodRunWritesItsFiles) {
+  expectRefused("explore --world corridor --config " + writeFile("bad.yaml", "explorer:\n  speed: 3\n"),
+                "bad.yaml:2: explorer.speed");
+  const auto out = std::filesystem::temp_directory_path() / "omnitopo_explore_cli" / "run";
+  const CliRun ok = omnitopo("explore --world corridor --max-sim-time 60 --out " + out.string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  for (const char* f : {"report.json", "progress.csv", "coverage.png", "map.png"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  std::ifstream in(out / "report.json");
+  const auto report = nlohmann::json::parse(in);
+  for (const char* key : {"world", "method", "seed", "finished", "collisions", "sim_time_s", "path_length_m",
+                          "coverage", "explored_volume_m3", "iterations", "timing_ms", "memory_bytes", "graph",
+                          "trajectory"})
+    EXPECT_TRUE(report.contains(key)) << key;
+  EXPECT_EQ(report["method"], "topo");
+}
