@@ -152,8 +152,8 @@ std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const Sec
   std::optional<Eigen::Vector2d> best;
   double best_err = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= 2 * shifts; ++k) {
-    const double steps = static_cast<double>((k + 1) / 2);  // 0, 1, 1, 2, 2, ...: whole steps, alternating sign
-    const double beta = beta0 + (k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * steps * shift_step);
+    const int steps = (k + 1) / 2;  // 0, 1, 1, 2, 2, ...: whole steps, alternating sign
+    const double beta = beta0 + (k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * static_cast<double>(steps) * shift_step);
     const double c = std::cos(beta), s = std::sin(beta);
     double reach = rho0;
     if (!clearTo(c, s, reach)) {
