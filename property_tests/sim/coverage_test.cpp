@@ -60,7 +60,9 @@ RC_GTEST_PROP(SimCoverage, reachableIsFreeInsideBoundsAndHoldsTheBody, ()) {
     const Vec3 h(*rc::gen::inRange(5, 60) * 0.01, *rc::gen::inRange(5, 60) * 0.01, *rc::gen::inRange(5, 60) * 0.01);
     w.boxes.push_back(Box{c - h, c + h});
   }
-  if (!checkStartClear(w, 0.3).ok()) RC_DISCARD("start blocked");
+  // Exactly 0.5 m clear: the grid may inflate a box by up to a cell diagonal (0.17 m), and the radius below
+  // reaches 0.29 m, so the start is always free on the grid too.
+  if (!checkStartClear(w, 0.5).ok()) RC_DISCARD("start blocked");
   const GroundTruth gt = GroundTruth::build(w).value();
   const double radius = *rc::gen::inRange(5, 30) * 0.01;
   const ReachableSet r = computeReachable(gt, w.start, radius).value();
