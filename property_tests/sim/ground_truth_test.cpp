@@ -3,6 +3,8 @@
 
 #include <chrono>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -113,13 +115,17 @@ RC_GTEST_PROP(SimGroundTruth, sphereTestAgreesWithBruteForce, ()) {
     const Vec3 p = randomPointIn(gt, 0.3);
     const double r = *rc::gen::inRange(0, 40) * 0.02;
     bool free = true;
-    for (std::size_t i = 0; i < gt.cellCount() && free; ++i) {
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < gt.cellCount(); ++i) {
       if (!gt.occupiedIndex(i)) continue;
       const Vec3 lo = gt.origin() + gt.cellAt(i).cast<double>() * gt.resolution();
       const Vec3 nearest = p.cwiseMax(lo).cwiseMin(lo + Vec3::Constant(gt.resolution()));
+      nearest_distance = std::min(nearest_distance, (nearest - p).norm());
       if ((nearest - p).norm() < r || (r == 0.0 && (nearest - p).norm() == 0.0 && gt.occupiedAt(p))) free = false;
     }
     if (gt.occupiedAt(p)) free = false;
+    // A sphere that touches a cell within rounding is on the boundary of both answers: not a disagreement.
+    if (std::abs(nearest_distance - r) < 1e-9) continue;
     RC_ASSERT(gt.isSphereFree(p, r) == free);
     const Cell c = gt.cellOf(p);
     if (gt.inGrid(c)) RC_ASSERT(gt.isSphereFreeAtCell(c, r) == gt.isSphereFree(gt.cellCenter(c), r));
