@@ -177,8 +177,8 @@ GraphFixture buildGraph(std::size_t target_nodes) {
   const GraphConfig cfg;
   fx.graph = std::make_unique<TopoGraph>(TopoGraph::create(cfg).value());
   TopoGraph& g = *fx.graph;
-  // About 3 nodes per waypoint (the waypoint and the frontiers it leaves); found by building once.
-  fx.side = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(target_nodes) / 3.0))));
+  // About 2.3 nodes per waypoint (the waypoint and the frontiers it leaves); found by building once.
+  fx.side = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(target_nodes) / 2.3))));
   const int side = fx.side;
   std::vector<NodeId> at(static_cast<std::size_t>(side * side));
   auto pos = [](int i, int j) { return Vec3(i * Forest::kSpacing, j * Forest::kSpacing, 1.0); };
