@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds one flavour of omnitopo: bash ci/build.sh checked|release|fuzz [BUILD_DIR]
 #   checked  invariants checked after every mutation, warnings are errors (the tests' build; default build/checked)
-#   release  optimised, no invariant checks (the main job and the benchmarks; default build/release)
+#   release  optimised, no invariant checks, no tests (the main job and the benchmarks; default build/release)
 #   fuzz     clang with libFuzzer + ASan + UBSan, invariants checked (the fuzz targets; default build/fuzz)
 # Environment: OMNITOPO_SHARED_DIR (default: ../shared beside the repository), JOBS (default 2).
 set -euo pipefail
@@ -14,7 +14,7 @@ jobs="${JOBS:-2}"
 
 case "$flavour" in
   checked) args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITOPO_CHECKED=ON -DOMNITOPO_WERROR=ON) ;;
-  release) args=(-DCMAKE_BUILD_TYPE=Release -DOMNITOPO_CHECKED=OFF) ;;
+  release) args=(-DCMAKE_BUILD_TYPE=Release -DOMNITOPO_CHECKED=OFF -DOMNITOPO_TESTS=OFF) ;;
   fuzz) args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMNITOPO_FUZZ=ON -DOMNITOPO_CHECKED=ON -DCMAKE_CXX_COMPILER=clang++) ;;
   *)
     echo "usage: bash ci/build.sh checked|release|fuzz [BUILD_DIR]" >&2
