@@ -86,6 +86,12 @@ RC_GTEST_PROP(Visibility, windowRuleIsItsDefinition, ()) {
   cfg.window_deg = *rc::gen::element(1.0, 10.0, 30.0);
   const double a = *rc::gen::inRange(0, 36000) / 100.0 * kPi / 180;
   const double r = *rc::gen::inRange(1, 4999) / 1000.0;
+  // A window edge on a sector border within rounding belongs to either side: not a disagreement.
+  const double w_rad = 2 * kPi / n, half_rad = cfg.window_deg * kPi / 360;
+  for (double edge : {a - half_rad, a + half_rad}) {
+    const double q = edge / w_rad;
+    RC_PRE(std::abs(q - std::round(q)) > 1e-9);
+  }
   const Sight s = sightLine(D, g, Vec3::Zero(), Vec3(r * std::cos(a), r * std::sin(a), 0), 0.6, cfg);
   // Definition: sectors whose span meets [a − Δ/2, a + Δ/2] must all be deeper than r.
   bool clear = true;

@@ -136,3 +136,28 @@ TEST(ExploreEndToEnd, badFramesAreRefused) {
   EXPECT_EQ(ex.step(f).error().where, "frame.stamp_s");
   EXPECT_EQ(ex.stats().iterations, 1u);
 }
+
+// spec: EXPL-3
+TEST(ExploreEndToEnd, aTargetNeverReachedIsRemovedAfterMaxAttempts) {
+  // The vehicle never moves (every frame comes from the start): each target's trajectory ends unreached,
+  // each costs an attempt, and after max_attempts each is removed; the run then ends with no frontier.
+  planner::ExplorerConfig cfg;
+  planner::Explorer ex = planner::Explorer::create(cfg, now).value();
+  Frame f;
+  for (int k = 0; k < 720; ++k) {
+    const double a = k * std::numbers::pi / 360;
+    if (a > 0.5 && a < 1.5) continue;  // an opening: frontiers there
+    f.points_B.emplace_back(static_cast<float>(3 * std::cos(a)), static_cast<float>(3 * std::sin(a)), 0.0f);
+  }
+  bool finished = false;
+  for (int k = 0; k < 20000 && !finished; ++k) {
+    f.stamp_s = 0.1 * k;
+    auto s = ex.step(f);
+    ASSERT_TRUE(s.ok());
+    finished = s.value().command.finished;
+  }
+  EXPECT_TRUE(finished);
+  EXPECT_GE(ex.stats().unreachable_removed, 1u);
+  EXPECT_EQ(ex.graph().frontierCount(), 0u);
+  EXPECT_EQ(ex.stats().visits, 0u);
+}
