@@ -22,6 +22,7 @@ Status SimConfig::validate() const {
 void RunConfig::setSeed(std::uint64_t seed) {
   sensor.seed = seed;
   explorer.global.seed = seed;
+  dense.seed = seed;
 }
 
 Status RunConfig::validate() const {
@@ -30,6 +31,7 @@ Status RunConfig::validate() const {
   if (Status s = sensor.validate(); !s) return s;
   if (Status s = vehicle.validate(); !s) return s;
   if (Status s = explorer.validate(); !s) return s;
+  if (Status s = dense.validate(); !s) return s;
   if (explorer.graph.descriptor.d_max != sensor.d_max)
     return Error{"descriptor d_max " + std::to_string(explorer.graph.descriptor.d_max) +
                      " differs from the sensor's " + std::to_string(sensor.d_max) + " (set sensor.d_max only)",
@@ -175,6 +177,20 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
       {"global", [&](Section& s) {
          s.field("nearest_neighbour_first", ex.global.nearest_neighbour_first)
              .field("atsp_node_limit", ex.global.atsp_node_limit);
+       }},
+      {"dense", [&](Section& s) {
+         auto& d = cfg.dense;
+         s.field("resolution", d.grid.resolution).field("p_hit", d.grid.p_hit).field("p_miss", d.grid.p_miss)
+             .field("p_min", d.grid.p_min).field("p_max", d.grid.p_max).field("p_occupied", d.grid.p_occupied)
+             .field("p_free", d.grid.p_free).field("cluster_min_cells", d.cluster.min_cells)
+             .field("cluster_max_radius", d.cluster.max_radius_xy).field("viewpoint_r_min", d.viewpoint.r_min)
+             .field("viewpoint_r_max", d.viewpoint.r_max).field("viewpoint_r_step", d.viewpoint.r_step)
+             .field("viewpoint_angle_step_deg", d.viewpoint.angle_step_deg)
+             .field("viewpoint_sample_cells", d.viewpoint.sample_cells)
+             .field("viewpoint_min_visible_fraction", d.viewpoint.min_visible_fraction)
+             .field("safety_margin", d.safety_margin).field("covered_fraction", d.covered_fraction)
+             .field("blocked_confirmations", d.blocked_confirmations)
+             .field("blocked_lookahead_s", d.blocked_lookahead_s).field("atsp_node_limit", d.atsp_node_limit);
        }},
   };
   for (const auto& kv : root) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/result.h"
+#include "harness/dense/dense_explorer.h"
 #include "harness/sim/ground_truth.h"
 #include "harness/sim/sensor.h"
 #include "harness/sim/vehicle.h"
@@ -28,6 +29,7 @@ struct RunConfig {
   sim::SensorConfig sensor;
   sim::VehicleConfig vehicle;
   planner::ExplorerConfig explorer;
+  dense::DenseConfig dense;  ///< the dense baseline (`--method dense`); v_max, a_max from explorer
   /// Sets every seed (sensor noise, built-in world, ATSP) from one number.
   void setSeed(std::uint64_t seed);
   /// Checks every part and their agreement (the descriptor's d_max is the sensor's).
@@ -39,7 +41,7 @@ struct RunConfig {
 RunConfig defaultRunConfig();
 
 /// Reads a YAML config over the defaults: sections sim, ground_truth, sensor, vehicle, explorer, descriptor,
-/// frontier, visibility, graph, global. An Error names file:line and the key.
+/// frontier, visibility, graph, global, dense. An Error names file:line and the key.
 Result<RunConfig> loadRunConfig(const std::string& path, RunConfig base = defaultRunConfig());
 /// The same from text (source names it in errors).
 Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string& source,

@@ -1,0 +1,101 @@
+#pragma once
+// The dense-grid baseline ("dense"), a classic frontier explorer in FUEL's style behind the same
+// ExplorationPolicy as the topological explorer: every frame is fused into a global occupancy grid and the
+// frontier cells are updated in the changed box (map update); when a plan is needed, frontier clusters, one
+// viewpoint each, an open ATSP tour over the viewpoints with grid shortest-path costs (global path); then a
+// trajectory along the shortcut grid path (local trajectory). It re-plans on arrival, when the target cluster has
+// mostly been seen on the way, and when the path ahead is blocked.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "harness/dense/frame_fusion.h"
+#include "harness/dense/frontier_map.h"
+#include "harness/dense/nav_slice.h"
+#include "harness/dense/viewpoint.h"
+#include "planner/exploration_policy.h"
+
+namespace omnitopo::dense {
+
+/// Everything the baseline is tuned by; validate() before use.
+struct DenseConfig {
+  GridConfig grid;
+  ClusterConfig cluster;
+  ViewpointConfig viewpoint;
+  double safety_margin = 0.1;        ///< metres added to the vehicle radius for where it may fly
+  double covered_fraction = 0.5;     ///< re-plan when fewer than this fraction of the target's cells are frontier
+  int blocked_confirmations = 2;     ///< consecutive frames with the path ahead blocked before it brakes and re-plans
+  double blocked_lookahead_s = 2.0;  ///< how much of the trajectory ahead is checked, seconds
+  std::uint64_t atsp_node_limit = 1'000;  ///< as the topological planner's
+  std::uint64_t seed = 1;                 ///< ATSP local search
+  Status validate() const;
+};
+
+/// Limits shared with the topological explorer: same vehicle, same sensor.
+struct DenseVehicle {
+  double v_max = 2.0;    ///< m/s
+  double a_max = 2.0;    ///< m/s²
+  double radius = 0.15;  ///< metres
+};
+
+/// Counts a report prints.
+struct DenseStats {
+  std::size_t iterations = 0;
+  std::size_t plans = 0;
+  std::size_t atsp_calls = 0;
+  std::size_t arrivals = 0;
+  std::size_t covered_replans = 0;
+  std::size_t blocked_stops = 0;
+  std::size_t dormant_clusters = 0;  ///< clusters given up: no viewpoint, unreachable, or not cleared on arrival
+  std::size_t last_clusters = 0;     ///< clusters at the last plan
+  std::size_t no_start = 0;          ///< plans skipped: no traversable column near the vehicle
+};
+
+/// The policy.
+class DenseExplorer : public planner::ExplorationPolicy {
+ public:
+  /// bounds: the exploration box the grid covers; clock: monotonic seconds, for the timings only.
+  static Result<DenseExplorer> create(const DenseConfig& cfg, const Box& bounds, const SensorLayout& sensor,
+                                      const DenseVehicle& vehicle, std::function<double()> clock);
+
+  Result<planner::Step> step(const Frame& frame) override;
+  std::string name() const override { return "dense"; }
+
+  const OccupancyGrid& grid() const { return grid_; }
+  const FrontierMap& frontiers() const { return frontiers_; }
+  const DenseStats& stats() const { return stats_; }
+  /// Viewpoints flown to, in order (for the map figure).
+  const std::vector<Vec3>& targets() const { return targets_; }
+
+ private:
+  DenseExplorer(const DenseConfig& cfg, OccupancyGrid grid, const SensorLayout& sensor, const DenseVehicle& vehicle,
+                std::function<double()> clock);
+  void plan(const Vec3& position, double t, planner::Step& out);
+  bool targetCovered() const;
+  bool blockedAhead(const Vec3& position, double t) const;
+  /// The local planner: the reference follower (rest-to-rest through the shortcut path's corners, as the
+  /// topological explorer flies). The optimised local planner of issue 5 is to be chosen here.
+  Result<planner::Trajectory> localTrajectory(const std::vector<Vec3>& corners, double t0) const;
+  std::vector<Vec3> shortcut(const Vec3& from, const std::vector<Column>& path) const;
+
+  DenseConfig cfg_;
+  SensorLayout sensor_;
+  DenseVehicle vehicle_;
+  std::function<double()> clock_;
+  OccupancyGrid grid_;
+  FrontierMap frontiers_;
+  FrameFusion fusion_;
+  std::optional<NavSlice> slice_;  // at the first frame's height
+  planner::Trajectory trajectory_ = planner::Trajectory::hold(Vec3::Zero(), 0.0);
+  bool has_target_ = false;
+  std::vector<std::uint32_t> target_cells_;
+  std::vector<Vec3> targets_;
+  int blocked_streak_ = 0;
+  double last_stamp_ = -1e300;
+  bool finished_ = false;
+  DenseStats stats_;
+};
+
+}  // namespace omnitopo::dense
