@@ -57,7 +57,8 @@ NodeId Explorer::lastPassedWaypoint(double t) const {
 
 bool Explorer::blockedAhead(const Descriptor& D, const Vec3& position, double t) const {
   const Vec3 v = trajectory_.velocity(t);
-  if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6) return false;
+  // While braking from the previous plan the vehicle is stopping anyway: only the new plan's pieces count.
+  if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6 || t < plan_start_) return false;
   // The rest of the straight piece being flown, up to the look-ahead.
   const Arc* arc = nullptr;
   for (const Arc& a : trajectory_.arcs())
@@ -77,6 +78,35 @@ bool Explorer::blockedAhead(const Descriptor& D, const Vec3& position, double t)
          Sight::BlockedByObstacle;
 }
 
+void Explorer::avoidLegAt(double t) {
+  const auto end = std::find_if(arrivals_.begin(), arrivals_.end(), [&](const auto& a) { return a.first >= t; });
+  if (end == arrivals_.end()) return;
+  const NodeId from = end == arrivals_.begin() ? plan_origin_ : std::prev(end)->second;
+  if (from.valid() && from != end->second) blocked_edges_.insert(from, end->second);
+  stats_.blocked_edges = blocked_edges_.size();
+}
+
+NodeId Explorer::planningOrigin(const Descriptor& D, const Vec3& position) const {
+  const Node* cur = graph_.find(current_);
+  if (!cur || (cur->position_W - position).norm() <= cfg_.reach_radius) return current_;
+  // Between nodes (after a stop on the way): the nearest waypoint this frame sees a clear corridor to, so the
+  // first leg of the new plan is not the one that was just found blocked.
+  NodeId best;
+  double best_d = 0.0;
+  for (NodeId id : graph_.nodesWithin(position, cfg_.graph.descriptor.d_max)) {
+    const Node* n = graph_.find(id);
+    if (n->type != NodeType::Waypoint) continue;
+    const double d = (n->position_W - position).norm();
+    if (best.valid() && d >= best_d) continue;
+    if (sightLine(D, graph_.geometry(), position, n->position_W, cfg_.graph.descriptor.height,
+                  cfg_.graph.visibility) == Sight::Clear) {
+      best = id;
+      best_d = d;
+    }
+  }
+  return best.valid() ? best : current_;
+}
+
 void Explorer::dropTarget() {
   target_ = NodeId{};
   invalid_streak_ = 0;
@@ -94,8 +124,9 @@ void Explorer::failAttempt(NodeId target) {
   dropTarget();
 }
 
-void Explorer::plan(const Vec3& position, double t, Step& out) {
+void Explorer::plan(const Descriptor& D, const Vec3& position, double t, Step& out) {
   const double t1 = clock_();
+  current_ = planningOrigin(D, position);
   ++stats_.replans;
   // Continue from the current state: brake first if the vehicle is moving (EXPL-4: no velocity jump).
   const bool moving = trajectory_.velocity(t).norm() > 0.0;
@@ -104,7 +135,17 @@ void Explorer::plan(const Vec3& position, double t, Step& out) {
   const Vec3 expected_v = moving ? trajectory_.velocity(t) : Vec3::Zero();
   atsp::Options opt;
   opt.now_s = clock_;
-  const auto gp = graph_.frontierCount() == 0 ? std::nullopt : planGlobal(graph_, current_, {}, cfg_.global, opt);
+  auto gp = graph_.frontierCount() == 0 ? std::nullopt
+                                        : planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
+  if (!gp && graph_.frontierCount() > 0) {
+    // Every frontier left is cut off by blocked edges (EXPL-3): unreachable, removed and counted.
+    for (NodeId f : graph_.frontierIds()) {
+      const Status s = graph_.removeFrontier(f);
+      OMNITOPO_ENSURES("EXPL-3", s.ok());
+      ++stats_.unreachable_removed;
+      attempts_.erase(f);
+    }
+  }
   const double t2 = clock_();
   out.timing.global_path_ms = (t2 - t1) * 1e3;
   if (gp && gp->used_atsp) ++stats_.atsp_calls;
@@ -122,9 +163,13 @@ void Explorer::plan(const Vec3& position, double t, Step& out) {
       if ((p - points.back()).norm() > 1e-9) {
         points.push_back(p);
         nodes.push_back(id);
+      } else if (points.size() == 1) {
+        nodes[0] = id;  // the vehicle stands on the path's first node
       }
     }
+    plan_origin_ = nodes[0];
     auto local = Trajectory::restToRest(points, prefix.endTime(), cfg_.v_max, cfg_.a_max);
+    plan_start_ = prefix.endTime();
     OMNITOPO_ENSURES("EXPL-4", local.ok());
     trajectory_ = prefix.then(local.value());
     OMNITOPO_ENSURES("EXPL-4", (trajectory_.position(t) - expected_p).norm() < 1e-9 &&
@@ -197,6 +242,7 @@ Result<Step> Explorer::step(const Frame& frame) {
         blocked_streak_ = blockedAhead(D, position, t) ? blocked_streak_ + 1 : 0;
         if (cfg_.blocked_confirmations > 0 && blocked_streak_ >= cfg_.blocked_confirmations) {
           ++stats_.blocked_stops;
+          avoidLegAt(t);
           failAttempt(target_);
           need_plan = true;
         } else if (at_rest && t > trajectory_.endTime() + cfg_.attempt_grace_s) {
@@ -209,11 +255,11 @@ Result<Step> Explorer::step(const Frame& frame) {
     need_plan = true;
   }
   out.timing.map_update_ms = (clock_() - t_begin) * 1e3;
-  if (need_plan) plan(position, t, out);
+  if (need_plan) plan(D, position, t, out);
   out.command.trajectory = trajectory_;
   out.command.finished = finished_;
   OMNITOPO_ENSURES("EXPL-1", !finished_ || graph_.frontierCount() == 0);
-  out.memory.graph = graph_.bytes();
+  out.memory.graph = graph_.bytes() + blocked_edges_.bytes();
   out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]);
   out.timing.total_ms = (clock_() - t_begin) * 1e3;
   return out;

@@ -45,6 +45,7 @@ struct ExplorerStats {
   std::size_t removed_by_correction = 0;
   std::size_t unreachable_removed = 0;
   std::size_t blocked_stops = 0;
+  std::size_t blocked_edges = 0;
 };
 
 /// The topological exploration policy ("topo").
@@ -66,9 +67,11 @@ class Explorer : public ExplorationPolicy {
  private:
   Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::function<double()> clock);
   NodeId lastPassedWaypoint(double t) const;
-  void plan(const Vec3& position, double t, Step& out);
+  NodeId planningOrigin(const Descriptor& D, const Vec3& position) const;
+  void plan(const Descriptor& D, const Vec3& position, double t, Step& out);
   bool blockedAhead(const Descriptor& D, const Vec3& position, double t) const;
   void failAttempt(NodeId target);
+  void avoidLegAt(double t);
   void dropTarget();
 
   ExplorerConfig cfg_;
@@ -79,9 +82,12 @@ class Explorer : public ExplorationPolicy {
   Trajectory trajectory_ = Trajectory::hold(Vec3::Zero(), 0.0);
   std::vector<std::pair<double, NodeId>> arrivals_;  // when the trajectory comes to rest at each path node
   std::map<NodeId, int> attempts_;
+  EdgeSet blocked_edges_;               // edges found blocked in flight: later plans avoid them
+  NodeId plan_origin_;                  // the node the current plan starts on (invalid: between nodes)
   int invalid_streak_ = 0;
   int blocked_streak_ = 0;
   double last_stamp_ = -1e300;
+  double plan_start_ = -1e300;          // when the current plan's own pieces start (after braking)
   bool finished_ = false;
   ExplorerStats stats_;
   std::size_t last_descriptor_bytes_ = 0;

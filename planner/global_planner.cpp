@@ -13,7 +13,8 @@ Status GlobalPlannerConfig::validate() const {
 }
 
 std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const std::vector<NodeId>& excluded,
-                                     const GlobalPlannerConfig& cfg, const atsp::Options& atsp_options) {
+                                     const GlobalPlannerConfig& cfg, const atsp::Options& atsp_options,
+                                     const EdgeSet& avoid) {
   const Node* cur = g.find(current);
   OMNITOPO_EXPECTS("PLAN-2", cur != nullptr);
   auto isExcluded = [&](NodeId id) { return std::find(excluded.begin(), excluded.end(), id) != excluded.end(); };
@@ -21,7 +22,9 @@ std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const s
   if (cfg.nearest_neighbour_first) {
     const Edge* best = nullptr;
     for (const Edge& e : cur->adjacent)
-      if (g.find(e.to)->type == NodeType::Frontier && !isExcluded(e.to) && (!best || e.cost < best->cost)) best = &e;
+      if (g.find(e.to)->type == NodeType::Frontier && !isExcluded(e.to) && !avoid.contains(current, e.to) &&
+          (!best || e.cost < best->cost))
+        best = &e;
     if (best) {
       GlobalPlan plan;
       plan.target = best->to;
@@ -31,7 +34,7 @@ std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const s
   }
 
   // Reachable frontiers and their shortest-path costs (metres, as integer millimetres for the solver).
-  const std::vector<double> from_current = distancesFrom(g, current);
+  const std::vector<double> from_current = distancesFrom(g, current, avoid);
   std::vector<NodeId> frontiers;
   for (NodeId f : g.frontierIds())
     if (!isExcluded(f) && std::isfinite(from_current[f.value])) frontiers.push_back(f);
@@ -42,7 +45,7 @@ std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const s
   auto mm = [](double metres) { return static_cast<atsp::Cost>(std::llround(metres * 1000.0)); };
   for (std::size_t j = 1; j < n; ++j) costs[j] = mm(from_current[frontiers[j - 1].value]);
   for (std::size_t i = 1; i < n; ++i) {
-    const std::vector<double> d = distancesFrom(g, frontiers[i - 1]);
+    const std::vector<double> d = distancesFrom(g, frontiers[i - 1], avoid);
     costs[i * n] = 0;  // open path: the return to the start is free
     for (std::size_t j = 1; j < n; ++j)
       if (i != j) costs[i * n + j] = std::isfinite(d[frontiers[j - 1].value]) ? mm(d[frontiers[j - 1].value]) : atsp::kUnreachable;
@@ -65,7 +68,7 @@ std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const s
     plan.proven_optimal = sol.value().proven_optimal;
   }
   plan.used_atsp = true;
-  auto path = shortestPath(g, current, plan.target);
+  auto path = shortestPath(g, current, plan.target, avoid);
   OMNITOPO_ENSURES("PLAN-2", path.has_value());
   plan.path = std::move(*path);
   return plan;

@@ -29,9 +29,10 @@ struct GlobalPlan {
   bool proven_optimal = false;  ///< the ATSP tour is optimal (when used)
 };
 
-/// The next target from `current` (a live node), skipping frontiers in `excluded`; nullopt when no
-/// reachable frontier is left. `now_s` (optional) bounds the ATSP by time_limit_s.
+/// The next target from `current` (a live node), skipping frontiers in `excluded` and never using an edge in
+/// `avoid`; nullopt when no reachable frontier is left. `now_s` (optional) bounds the ATSP by time_limit_s.
 std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const std::vector<NodeId>& excluded,
-                                     const GlobalPlannerConfig& cfg, const atsp::Options& atsp_options = {});
+                                     const GlobalPlannerConfig& cfg, const atsp::Options& atsp_options = {},
+                                     const EdgeSet& avoid = {});
 
 }  // namespace omnitopo::planner

@@ -13,7 +13,22 @@ using Item = std::pair<double, std::uint32_t>;  // (priority, id); ties broken b
 using MinQueue = std::priority_queue<Item, std::vector<Item>, std::greater<>>;
 }  // namespace
 
-std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to) {
+std::uint64_t EdgeSet::key(NodeId a, NodeId b) {
+  const std::uint64_t lo = std::min(a.value, b.value), hi = std::max(a.value, b.value);
+  return (lo << 32U) | hi;
+}
+
+void EdgeSet::insert(NodeId a, NodeId b) {
+  const std::uint64_t k = key(a, b);
+  const auto it = std::lower_bound(keys_.begin(), keys_.end(), k);
+  if (it == keys_.end() || *it != k) keys_.insert(it, k);
+}
+
+bool EdgeSet::contains(NodeId a, NodeId b) const {
+  return !keys_.empty() && std::binary_search(keys_.begin(), keys_.end(), key(a, b));
+}
+
+std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to, const EdgeSet& avoid) {
   const Node* start = g.find(from);
   const Node* goal = g.find(to);
   if (!start || !goal) return std::nullopt;
@@ -32,6 +47,7 @@ std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to
     closed[cur] = true;
     if (cur == to.value) break;
     for (const Edge& e : g.find(NodeId{cur})->adjacent) {
+      if (avoid.contains(NodeId{cur}, e.to)) continue;
       const double d = dist[cur] + e.cost;
       if (d < dist[e.to.value]) {
         dist[e.to.value] = d;
@@ -49,7 +65,7 @@ std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to
   return path;
 }
 
-std::vector<double> distancesFrom(const TopoGraph& g, NodeId from) {
+std::vector<double> distancesFrom(const TopoGraph& g, NodeId from, const EdgeSet& avoid) {
   std::vector<double> dist(g.idCount(), kInf);
   if (!g.find(from)) return dist;
   MinQueue open;
@@ -60,6 +76,7 @@ std::vector<double> distancesFrom(const TopoGraph& g, NodeId from) {
     open.pop();
     if (d > dist[cur]) continue;
     for (const Edge& e : g.find(NodeId{cur})->adjacent) {
+      if (avoid.contains(NodeId{cur}, e.to)) continue;
       const double nd = d + e.cost;
       if (nd < dist[e.to.value]) {
         dist[e.to.value] = nd;

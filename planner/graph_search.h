@@ -2,6 +2,7 @@
 // Shortest paths on the topological graph (edge costs are Euclidean, so straight-line distance is an
 // admissible A* heuristic).
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -15,11 +16,27 @@ struct GraphPath {
   double cost = 0.0;
 };
 
-/// A* from `from` to `to`; nullopt when either is not a live node or no path exists.
-std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to);
+/// Undirected edges a search must not use (the explorer's edges found blocked in flight). Sorted keys: the
+/// same insertions give the same set, whatever their order.
+class EdgeSet {
+ public:
+  /// Adds the edge {a, b} (either order); no effect when it is there already.
+  void insert(NodeId a, NodeId b);
+  bool contains(NodeId a, NodeId b) const;
+  std::size_t size() const { return keys_.size(); }
+  std::size_t bytes() const { return keys_.capacity() * sizeof(std::uint64_t); }
 
-/// Shortest path lengths from `from` to every id (indexed by NodeId::value; +inf where unreachable or removed).
-/// One Dijkstra run: the rows of the ATSP cost matrix need a source's distances to every frontier at once.
-std::vector<double> distancesFrom(const TopoGraph& g, NodeId from);
+ private:
+  static std::uint64_t key(NodeId a, NodeId b);
+  std::vector<std::uint64_t> keys_;
+};
+
+/// A* from `from` to `to` over edges not in `avoid`; nullopt when either is not a live node or no path exists.
+std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to, const EdgeSet& avoid = {});
+
+/// Shortest path lengths from `from` to every id over edges not in `avoid` (indexed by NodeId::value; +inf where
+/// unreachable or removed). One Dijkstra run: the rows of the ATSP cost matrix need a source's distances to every
+/// frontier at once.
+std::vector<double> distancesFrom(const TopoGraph& g, NodeId from, const EdgeSet& avoid = {});
 
 }  // namespace omnitopo::planner

@@ -66,7 +66,8 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"visits", st.visits},
                 {"replans", st.replans},
                 {"atsp_calls", st.atsp_calls},
-                {"blocked_stops", st.blocked_stops}};
+                {"blocked_stops", st.blocked_stops},
+                {"blocked_edges", st.blocked_edges}};
   j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
   return j;
 }

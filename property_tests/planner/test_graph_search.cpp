@@ -1,5 +1,7 @@
 // A* and Dijkstra on the topological graph (spec/planner.md PLAN-1).
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -19,6 +21,19 @@ RC_GTEST_PROP(GraphSearch, aStarCostEqualsDijkstraAndFollowsEdges, ()) {
   RC_ASSERT(path.has_value());  // GRAPH-5: everything is reachable
   RC_ASSERT(path->nodes.front() == a);
   RC_ASSERT(path->nodes.back() == b);
+  // The same search avoiding some of the path's edges never uses them and still agrees with Dijkstra.
+  EdgeSet avoid;
+  for (std::size_t k = 1; k < path->nodes.size(); ++k)
+    if (*rc::gen::arbitrary<bool>()) avoid.insert(path->nodes[k], path->nodes[k - 1]);
+  const auto d_avoid = distancesFrom(g, a, avoid);
+  const auto detour = shortestPath(g, a, b, avoid);
+  RC_ASSERT(detour.has_value() == std::isfinite(d_avoid[b.value]));
+  if (detour) {
+    RC_ASSERT(std::abs(detour->cost - d_avoid[b.value]) < 1e-9);
+    RC_ASSERT(detour->cost >= path->cost - 1e-9);
+    for (std::size_t k = 1; k < detour->nodes.size(); ++k)
+      RC_ASSERT(!avoid.contains(detour->nodes[k - 1], detour->nodes[k]));
+  }
   double sum = 0.0;
   for (std::size_t k = 1; k < path->nodes.size(); ++k) {
     const Node* n = g.find(path->nodes[k - 1]);
