@@ -28,7 +28,7 @@ void checkSearch(const CostMatrix& c, const Mode& mode, std::uint64_t seed, std:
   Cost cost = -1;
   std::uint64_t used = 0;
   StopReason stop = StopReason::Completed;
-  const std::vector<std::size_t> cycle = detail::iteratedLocalSearch(w, o, 0.0, ap.u, ap.v, lb, &cost, &used, &stop);
+  const std::vector<std::size_t> cycle = detail::iteratedLocalSearch(w, o, 0.0, lb, &cost, &used, &stop);
   RC_ASSERT(cycle.size() == w.n);
   std::vector<std::size_t> sorted = cycle;
   std::sort(sorted.begin(), sorted.end());

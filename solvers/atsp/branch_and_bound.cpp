@@ -59,8 +59,7 @@ Result<Solution> solveBranchAndBound(const CostMatrix& c, const Mode& mode, cons
   // case should not pay the full heuristic budget first.
   Options warm = options;
   if (warm.max_kicks == 0) warm.max_kicks = 10 * static_cast<std::uint64_t>(n);
-  std::vector<std::size_t> best =
-      detail::iteratedLocalSearch(w, warm, t0, root.ap.u, root.ap.v, root_lb, &best_cost, &kicks, &ls_stop);
+  std::vector<std::size_t> best = detail::iteratedLocalSearch(w, warm, t0, root_lb, &best_cost, &kicks, &ls_stop);
 
   std::vector<Node> stack;
   std::vector<Cost> stack_lb;

@@ -28,12 +28,14 @@ class Rng {
   std::uint64_t s_;
 };
 
-constexpr int kCandidates = 6;   // candidate successors and predecessors per node (ranked by reduced cost)
-constexpr int kKickWindow = 50;  // longest segment a kick moves
-// LK steps per move: at most a (2 kMaxDepth + 1)-opt move; one continuation per level. Measured on TSPLIB
-// and random n = 8-100 (seeds 1-10, equal kicks): depth 1 (plain 3-opt) leaves 4-6% on random n = 100,
-// depth 2 (sequential 5-opt) about 1%, depth 3 about 0.6%; wider breadth cost more time than it gained.
-constexpr int kMaxDepth = 3;
+// Tuned on TSPLIB (work to reach the optimum over 30-40 seeds): the cheapest arcs beat arcs ranked by
+// assignment reduced cost (kro124p 1.5x, ftv64 4x less work); 5 or 7 candidates cost more than they gained.
+constexpr int kCandidates = 6;   // cheapest successors and predecessors per node
+constexpr int kKickWindow = 30;  // longest segment a kick moves (50: 1.4x more work on kro124p)
+// LK steps per move: at most a (2 kMaxDepth + 1)-opt move, the kBreadth best open first steps each tried one
+// level deeper. Sequential 5-opt with breadth 3 needed 4-10x less work on ft53 than depth 3 with breadth 1.
+constexpr int kMaxDepth = 2;
+constexpr int kBreadth = 3;
 
 /// A Hamiltonian path held as forward runs of the current tour (never reversed): run r covers tour
 /// positions lo, lo+1, ..., lo+len-1 (cyclic) and starts at path index first[r].
@@ -55,17 +57,26 @@ struct Path {
 /// reversed arcs are priced by prefix sums in O(1) (it mends near-symmetric instances such as kro124p).
 class Search {
  public:
-  Search(const detail::WorkMatrix& w, const std::vector<Cost>& u, const std::vector<Cost>& v)
+  explicit Search(const detail::WorkMatrix& w)
       : w_(w), n_(static_cast<int>(w.n)), pos_(w.n), tmp_(w.n), queued_(w.n, 0) {
-    buildCandidates(u, v);
+    buildCandidates();
   }
 
-  void setTour(std::vector<int> tour) {
-    tour_ = std::move(tour);
+  /// Makes `tour` the current tour; `cost` is its work cost.
+  void setTour(const std::vector<int>& tour, Cost cost) {
+    tour_ = tour;
     sums_dirty_ = true;
     for (int p = 0; p < n_; ++p) pos_[tour_[p]] = p;
-    cost_ = 0;
-    for (int p = 0; p < n_; ++p) cost_ += arc(tour_[p], tour_[(p + 1) % n_]);
+    cost_ = cost;
+#ifdef OMNITOPO_CHECKED
+    checkInvariants();
+#endif
+  }
+  /// Work cost of a cycle.
+  Cost cycleCost(const std::vector<int>& tour) const {
+    Cost sum = 0;
+    for (int p = 0; p < n_; ++p) sum += arc(tour[p], tour[p + 1 == n_ ? 0 : p + 1]);
+    return sum;
   }
   const std::vector<int>& tour() const { return tour_; }
   Cost cost() const { return cost_; }
@@ -113,18 +124,28 @@ class Search {
     for (int v : tour_) push(v);
   }
 
-  /// Random segment swap A B C -> A C B with |B|, |C| <= a window (a local double-bridge).
+  /// Random local double bridge A B C D -> A D C B (|B|, |C|, |D| <= a window): the reversal-free 4-opt
+  /// move that no sequential move undoes at once (a segment swap A C B is a 3-opt move the chain reverts).
   void kick(Rng& rng) {
     const int window = std::max(1, std::min(kKickWindow, (n_ - 1) / 3));
     const int p = rng.below(n_);
     const int lb = 1 + rng.below(window);
     const int lc = 1 + rng.below(window);
-    const int a = tour_[p];
-    const int b1 = at(p + 1), b2 = at(p + lb), c1 = at(p + lb + 1), c2 = at(p + lb + lc), d = at(p + lb + lc + 1);
-    cost_ += arc(a, c1) + arc(c2, b1) + arc(b2, d) - arc(a, b1) - arc(b2, c1) - arc(c2, d);
-    swapAdjacent(p + 1, lb, lc);
+    const int ld = 1 + rng.below(window);
+    const int a = tour_[p], b1 = at(p + 1), b2 = at(p + lb), c1 = at(p + lb + 1), c2 = at(p + lb + lc);
+    const int d1 = at(p + lb + lc + 1), d2 = at(p + lb + lc + ld), e = at(p + lb + lc + ld + 1);
+    cost_ += arc(a, d1) + arc(d2, c1) + arc(c2, b1) + arc(b2, e) - arc(a, b1) - arc(b2, c1) - arc(c2, d1) - arc(d2, e);
+    int k = 0;
+    for (int q = lb + lc; q < lb + lc + ld; ++q) tmp_[k++] = at(p + 1 + q);
+    for (int q = lb; q < lb + lc; ++q) tmp_[k++] = at(p + 1 + q);
+    for (int q = 0; q < lb; ++q) tmp_[k++] = at(p + 1 + q);
+    for (int i = 0; i < k; ++i) {
+      const int q = (p + 1 + i) % n_;
+      tour_[q] = tmp_[i];
+      pos_[tmp_[i]] = q;
+    }
     sums_dirty_ = true;
-    for (int x : {a, b1, b2, c1, c2, d}) push(x);
+    for (int x : {a, b1, b2, c1, c2, d1, d2, e}) push(x);
 #ifdef OMNITOPO_CHECKED
     checkInvariants();
 #endif
@@ -140,9 +161,8 @@ class Search {
     queue_.push_back(v);
   }
 
-  void buildCandidates(const std::vector<Cost>& u, const std::vector<Cost>& v) {
+  void buildCandidates() {
     const int k = std::min(kCandidates, n_ - 1);
-    auto rc = [&](int i, int j) { return arc(i, j) - (u.empty() ? 0 : u[i] + v[j]); };
     out_.assign(static_cast<std::size_t>(n_) * k, 0);
     in_.assign(static_cast<std::size_t>(n_) * k, 0);
     k_ = k;
@@ -152,10 +172,10 @@ class Search {
       for (int j = 0; j < n_; ++j)
         if (j != i) others.push_back(j);
       std::partial_sort(others.begin(), others.begin() + k, others.end(),
-                        [&](int x, int y) { return rc(i, x) != rc(i, y) ? rc(i, x) < rc(i, y) : x < y; });
+                        [&](int x, int y) { return arc(i, x) != arc(i, y) ? arc(i, x) < arc(i, y) : x < y; });
       std::copy_n(others.begin(), k, out_.begin() + static_cast<std::ptrdiff_t>(i) * k);
       std::partial_sort(others.begin(), others.begin() + k, others.end(),
-                        [&](int x, int y) { return rc(x, i) != rc(y, i) ? rc(x, i) < rc(y, i) : x < y; });
+                        [&](int x, int y) { return arc(x, i) != arc(y, i) ? arc(x, i) < arc(y, i) : x < y; });
       std::copy_n(others.begin(), k, in_.begin() + static_cast<std::ptrdiff_t>(i) * k);
     }
   }
@@ -207,9 +227,9 @@ class Search {
   /// closed move (first found: greedier choices measured worse), else goes one step deeper with the open
   /// step of largest gain.
   bool extend(const Path& p, int e, Cost g, int level) {
-    Step keep[1];
+    Step keep[kBreadth];
     int kept = 0;
-    const int breadth = level + 1 < kMaxDepth ? 1 : 0;
+    const int breadth = level + 1 < kMaxDepth ? kBreadth : 0;
     Cost best_close = 0;
     Step close{};
     const int s = s_;
@@ -351,36 +371,32 @@ class Search {
     return twoOpt(a);
   }
 
-  /// Makes the closed path the tour; the ends of its runs are the nodes whose arcs changed.
+  /// Makes the closed path the tour; the ends of its runs are the nodes whose arcs changed. The longest run
+  /// stays in place and the others follow it (n minus its length writes, not n).
   void apply(const Path& p, Cost gain) {
+    int keep = 0;
+    for (int r = 1; r < p.runs; ++r)
+      if (p.len[r] > p.len[keep]) keep = r;
     int k = 0;
-    for (int r = 0; r < p.runs; ++r) {
-      for (int i = 0, q = p.lo[r]; i < p.len[r]; ++i, q = q + 1 == n_ ? 0 : q + 1) tmp_[k++] = tour_[q];
+    for (int i = 1; i < p.runs; ++i) {
+      const int r = (keep + i) % p.runs;
+      push(tour_[p.lo[r]]);
+      for (int j = 0, q = p.lo[r]; j < p.len[r]; ++j, q = q + 1 == n_ ? 0 : q + 1) tmp_[k++] = tour_[q];
+      push(tmp_[k - 1]);
     }
-    for (int r = 0; r < p.runs; ++r) {
-      push(tmp_[p.first[r]]);
-      push(tmp_[p.first[r] + p.len[r] - 1]);
-    }
-    for (int q = 0; q < n_; ++q) {
-      tour_[q] = tmp_[q];
-      pos_[tour_[q]] = q;
+    int q = p.lo[keep] + p.len[keep];
+    push(tour_[p.lo[keep]]);
+    push(tour_[(q - 1) % n_]);
+    for (int i = 0; i < k; ++i, ++q) {
+      if (q >= n_) q -= n_;
+      tour_[q] = tmp_[i];
+      pos_[tmp_[i]] = q;
     }
     cost_ -= gain;
     sums_dirty_ = true;
 #ifdef OMNITOPO_CHECKED
     checkInvariants();
 #endif
-  }
-
-  /// Cyclic positions [p, p+lp) and [p+lp, p+lp+lq) swap places.
-  void swapAdjacent(int p, int lp, int lq) {
-    const int len = lp + lq;
-    for (int k = 0; k < len; ++k) tmp_[k] = tour_[(p + (k + lp) % len) % n_];
-    for (int k = 0; k < len; ++k) {
-      const int q = (p + k) % n_;
-      tour_[q] = tmp_[k];
-      pos_[tmp_[k]] = q;
-    }
   }
 
   const detail::WorkMatrix& w_;
@@ -401,12 +417,16 @@ class Search {
 
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
-std::uint64_t defaultKicks(std::size_t n) { return n <= 12 ? 4 * static_cast<std::uint64_t>(n) : 2000; }
+// Above n = 12: 300 kicks or 5n, whichever is more (measured on TSPLIB over 30 seeds: 80% of the runs reach
+// the optimum within 210 kicks on ft53, 360 on ftv38 and 480 on kro124p).
+std::uint64_t defaultKicks(std::size_t n) {
+  const auto k = static_cast<std::uint64_t>(n);
+  return n <= 12 ? 4 * k : std::max<std::uint64_t>(300, 5 * k);
+}
 
 namespace detail {
 
-std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0,
-                                             const std::vector<Cost>& u, const std::vector<Cost>& v, Cost lower_bound,
+std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0, Cost lower_bound,
                                              Cost* cost, std::uint64_t* kicks, StopReason* stop) {
   const int n = static_cast<int>(w.n);
   *kicks = 0;
@@ -420,8 +440,9 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
     *cost = w.cycleCost(best);
     return best;
   }
-  Search search(w, u, v);
-  search.setTour(search.nearestNeighbour(static_cast<int>(w.start)));
+  Search search(w);
+  const std::vector<int> first = search.nearestNeighbour(static_cast<int>(w.start));
+  search.setTour(first, search.cycleCost(first));
   search.pushAll();
   search.optimise();
   std::vector<int> saved = search.tour();
@@ -429,10 +450,6 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
   std::vector<int> best = saved;
   Cost best_cost = saved_cost;
   const std::uint64_t limit = options.max_kicks > 0 ? options.max_kicks : defaultKicks(w.n);
-  // After 2n kicks without improvement the run restarts from a nearest-neighbour tour of a random node
-  // (measured on TSPLIB: restarts, not more kicks, are what escapes the deep basins of ftv33 and ftv38).
-  const std::uint64_t stall_limit = 2 * static_cast<std::uint64_t>(w.n);
-  std::uint64_t stall = 0;
   Rng rng(options.seed ^ 0x5DEECE66DULL);
   while (best_cost > lower_bound) {
     if (*kicks >= limit) {
@@ -444,16 +461,11 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
       break;
     }
     ++*kicks;
-    if (++stall > stall_limit) {
-      stall = 0;
-      search.setTour(search.nearestNeighbour(rng.below(n)));
-      search.pushAll();
-    } else {
-      search.kick(rng);
-    }
+    search.kick(rng);
     search.optimise();
-    if (search.cost() <= saved_cost || stall == 0) {  // accept equal: walks plateaus
-      if (search.cost() < saved_cost) stall = 0;
+    // The walk accepts any tour within one average arc of the best (measured on TSPLIB: plain descent with
+    // restarts needed 2x the work on kro124p; a band of 0.7 or 1.5 average arcs did worse on kro124p or ft53).
+    if (search.cost() <= best_cost + best_cost / n) {
       saved = search.tour();
       saved_cost = search.cost();
       if (saved_cost < best_cost) {
@@ -461,7 +473,7 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
         best_cost = saved_cost;
       }
     } else {
-      search.setTour(saved);
+      search.setTour(saved, saved_cost);
     }
   }
   *cost = best_cost;
@@ -483,7 +495,7 @@ Result<Solution> solveLocalSearch(const CostMatrix& c, const Mode& mode, const O
   Cost cost = 0;
   std::uint64_t kicks = 0;
   StopReason stop = StopReason::Completed;
-  std::vector<std::size_t> cycle = detail::iteratedLocalSearch(w, options, t0, ap.u, ap.v, lb, &cost, &kicks, &stop);
+  std::vector<std::size_t> cycle = detail::iteratedLocalSearch(w, options, t0, lb, &cost, &kicks, &stop);
   Solution s = detail::finishSolution(c, mode, w, std::move(cycle), w.n <= 3 ? cost : lb);
   s.solver = "local-search";
   s.guarantees = localSearchGuarantees();

@@ -1,10 +1,10 @@
 #pragma once
 // LKH-style local search for the asymmetric case: a Lin-Kernighan chain of reversal-free segment
 // insertions (depth 1 is the 3-opt move a -> b, d -> a+, b- -> d+, Or-opt its short-segment case; depth 2
-// a sequential 5-opt move, depth 3 a 7-opt move), plus 2-opt with reversal priced in O(1) by prefix sums,
-// driven by candidate lists ranked by assignment reduced costs (the ATSP analogue of LKH's alpha-nearness),
-// don't-look bits, and iterated with random segment-swap (double-bridge) kicks and restarts. Seeded and
-// deterministic.
+// a sequential 5-opt move, tried from the three best open first steps), plus 2-opt with reversal priced in
+// O(1) by prefix sums, driven by candidate lists of the cheapest arcs each way and don't-look bits, and
+// iterated with local double-bridge kicks (A B C D -> A D C B) in a walk that accepts tours within one
+// average arc of the best. Seeded and deterministic: kick counts, never the clock, decide where it stops.
 
 #include <cstddef>
 #include <cstdint>
@@ -17,7 +17,7 @@ namespace omnitopo::atsp {
 /// Local search's guarantees: heuristic, anytime (a time/kick limit returns its best tour).
 Guarantees localSearchGuarantees();
 
-/// Kicks used when options.max_kicks == 0: 4n for n <= 12 (the sub-0.1 ms frontier case), 2000 above.
+/// Kicks used when options.max_kicks == 0: 4n for n <= 12 (the sub-0.1 ms frontier case), max(300, 5n) above.
 std::uint64_t defaultKicks(std::size_t n);
 
 /// Best order found by iterated local search. lower_bound is the assignment bound; proven_optimal only
@@ -27,10 +27,8 @@ Result<Solution> solveLocalSearch(const CostMatrix& c, const Mode& mode, const O
 namespace detail {
 struct WorkMatrix;
 /// The iterated local search on a work matrix: returns a cycle (node order), its work cost in *cost and
-/// the kicks used in *kicks. u, v: assignment potentials for candidate ranking (may be empty);
-/// stops as soon as the cost reaches `lower_bound`.
-std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0,
-                                             const std::vector<Cost>& u, const std::vector<Cost>& v, Cost lower_bound,
+/// the kicks used in *kicks; stops as soon as the cost reaches `lower_bound`.
+std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0, Cost lower_bound,
                                              Cost* cost, std::uint64_t* kicks, StopReason* stop);
 }  // namespace detail
 
