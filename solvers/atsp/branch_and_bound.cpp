@@ -55,10 +55,10 @@ Result<Solution> solveBranchAndBound(const CostMatrix& c, const Mode& mode, cons
   Cost best_cost = 0;
   std::uint64_t kicks = 0;
   StopReason ls_stop = StopReason::Completed;
-  // A short warm start (10n kicks unless set): the search proves the rest, and the planner's n = 20-30
-  // case should not pay the full heuristic budget first.
+  // A short warm start (2n kicks unless set; 10n took the whole 50 ms budget at n = 100): the search proves the rest,
+  // and the planner's n = 20-30 case should not pay the full heuristic budget first.
   Options warm = options;
-  if (warm.max_kicks == 0) warm.max_kicks = 10 * static_cast<std::uint64_t>(n);
+  if (warm.max_kicks == 0) warm.max_kicks = 2 * static_cast<std::uint64_t>(n);
   std::vector<std::size_t> best = detail::iteratedLocalSearch(w, warm, t0, root_lb, &best_cost, &kicks, &ls_stop);
 
   std::vector<Node> stack;
