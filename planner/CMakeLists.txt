@@ -7,3 +7,4 @@ add_library(omnitopo_planner STATIC
   trajectory.cpp
 )
 target_link_libraries(omnitopo_planner PUBLIC omnitopo_core omnitopo_atsp)
+omnitopo_add_subdirectories()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace omnitopo::planner {
 
@@ -9,6 +10,34 @@ Trajectory Trajectory::hold(const Vec3& p, double t0) {
   Trajectory t;
   t.t0_ = t0;
   t.start_ = p;
+  return t;
+}
+
+Trajectory Trajectory::stop(const Vec3& p, const Vec3& v, double t, double a_max) {
+  OMNITOPO_EXPECTS("PLAN-3", p.allFinite() && v.allFinite() && std::isfinite(t) && a_max > 0.0);
+  Trajectory out = hold(p, t);
+  const double speed = v.norm();
+  if (speed > 0.0) out.arcs_.push_back(Arc{p, v / speed, t, speed / a_max, speed, -a_max});
+  return out;
+}
+
+Result<Trajectory> Trajectory::fromPieces(const std::vector<PolyPiece>& pieces) {
+  if (pieces.empty()) return Error{"needs at least one piece", "trajectory.pieces"};
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const PolyPiece& p = pieces[k];
+    const std::string where = "trajectory.pieces[" + std::to_string(k) + "]";
+    if (!(std::isfinite(p.t_start) && std::isfinite(p.duration) && p.duration > 0.0 && p.coeffs.allFinite()))
+      return Error{"start, duration and coefficients must be finite, duration positive", where};
+    if (k > 0) {
+      const PolyPiece& q = pieces[k - 1];
+      if (std::abs(q.t_start + q.duration - p.t_start) > 1e-9 || (q.end() - p.position(0.0)).norm() > 1e-6)
+        return Error{"does not start when and where the previous piece ends", where};
+    }
+  }
+  Trajectory t = hold(pieces.front().position(0.0), pieces.front().t_start);
+  t.pieces_ = pieces;
+  OMNITOPO_ENSURES("LOCAL-8", t.endTime() == pieces.back().t_start + pieces.back().duration &&
+                                  t.endPosition() == pieces.back().end());
   return t;
 }
 
@@ -62,6 +91,18 @@ Trajectory Trajectory::brakeAt(double t, double a_max) const {
     }
     break;
   }
+  for (const PolyPiece& p : pieces_) {
+    if (p.t_start + p.duration <= t) {
+      out.pieces_.push_back(p);
+      continue;
+    }
+    if (p.t_start < t) {
+      PolyPiece cut = p;
+      cut.duration = t - p.t_start;
+      out.pieces_.push_back(cut);
+    }
+    break;
+  }
   const Vec3 v = velocity(t);
   const double speed = v.norm();
   if (speed > 0.0) {
@@ -75,7 +116,30 @@ Trajectory Trajectory::then(const Trajectory& next) const {
   OMNITOPO_EXPECTS("EXPL-4", std::abs(next.t0_ - endTime()) < 1e-9 && (next.start_ - endPosition()).norm() < 1e-6);
   Trajectory out = *this;
   out.arcs_.insert(out.arcs_.end(), next.arcs_.begin(), next.arcs_.end());
+  out.pieces_.insert(out.pieces_.end(), next.pieces_.begin(), next.pieces_.end());
   return out;
+}
+
+double Trajectory::endTime() const {
+  const double arcs_end = arcs_.empty() ? t0_ : arcs_.back().t_start + arcs_.back().duration;
+  const double pieces_end = pieces_.empty() ? t0_ : pieces_.back().t_start + pieces_.back().duration;
+  return std::max(arcs_end, pieces_end);
+}
+
+Vec3 Trajectory::endPosition() const {
+  if (pieces_.empty()) return arcs_.empty() ? start_ : arcs_.back().end();
+  if (arcs_.empty()) return pieces_.back().end();
+  const PolyPiece& p = pieces_.back();
+  return p.t_start + p.duration > arcs_.back().t_start + arcs_.back().duration ? p.end() : arcs_.back().end();
+}
+
+const PolyPiece* Trajectory::pieceAt(double t) const {
+  if (pieces_.empty() || t < t0_) return nullptr;
+  auto it =
+      std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double x, const PolyPiece& p) { return x < p.t_start; });
+  if (it == pieces_.begin()) return nullptr;
+  const PolyPiece* p = &*std::prev(it);
+  return t <= p->t_start + p->duration ? p : nullptr;
 }
 
 const Arc* Trajectory::arcAt(double t) const {
@@ -87,25 +151,36 @@ const Arc* Trajectory::arcAt(double t) const {
 }
 
 Vec3 Trajectory::position(double t) const {
-  if (t <= t0_ || arcs_.empty()) return start_;
+  if (t <= t0_) return start_;
   if (t >= endTime()) return endPosition();
-  const Arc* a = arcAt(t);
-  return a ? a->origin + a->distance(t - a->t_start) * a->direction : endPosition();
+  if (const Arc* a = arcAt(t)) return a->origin + a->distance(t - a->t_start) * a->direction;
+  if (const PolyPiece* p = pieceAt(t)) return p->position(t - p->t_start);
+  return endPosition();
 }
 
 Vec3 Trajectory::velocity(double t) const {
-  const Arc* a = arcAt(t);
-  return a ? Vec3(std::max(0.0, a->speed(t - a->t_start)) * a->direction) : Vec3::Zero();
+  if (const Arc* a = arcAt(t)) return std::max(0.0, a->speed(t - a->t_start)) * a->direction;
+  if (const PolyPiece* p = pieceAt(t)) return p->velocity(t - p->t_start);
+  return Vec3::Zero();
 }
 
 Vec3 Trajectory::acceleration(double t) const {
-  const Arc* a = arcAt(t);
-  return a ? Vec3(a->a * a->direction) : Vec3::Zero();
+  if (const Arc* a = arcAt(t)) return a->a * a->direction;
+  if (const PolyPiece* p = pieceAt(t)) return p->acceleration(t - p->t_start);
+  return Vec3::Zero();
 }
 
 double Trajectory::length() const {
   double L = 0.0;
   for (const Arc& a : arcs_) L += std::abs(a.distance(a.duration));
+  // Composite Simpson on the speed of each piece (a smooth function: the error falls as h⁴).
+  constexpr int kIntervals = 32;
+  for (const PolyPiece& p : pieces_) {
+    const double h = p.duration / kIntervals;
+    double sum = p.velocity(0.0).norm() + p.velocity(p.duration).norm();
+    for (int i = 1; i < kIntervals; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * p.velocity(i * h).norm();
+    L += sum * h / 3.0;
+  }
   return L;
 }
 

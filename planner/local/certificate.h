@@ -1,0 +1,37 @@
+#pragma once
+// The certificate (spec/local.md LOCAL-4): a trajectory is checked before it is flown, independently of the
+// optimiser that made it, by dense sampling of the Trajectory itself (not of control points): speed, acceleration
+// and clearance in the local grid, and that it stays inside the grid's window.
+
+#include <cstddef>
+
+#include "core/result.h"
+#include "planner/local/local_grid.h"
+#include "planner/trajectory.h"
+
+namespace omnitopo::planner {
+
+/// Limits the certificate checks.
+struct CertificateConfig {
+  double v_max = 2.0;       ///< m/s
+  double a_max = 2.0;       ///< m/s²
+  double sample_dt = 0.01;  ///< seconds between samples, at most
+  /// Names the bad field.
+  Status validate() const;
+};
+
+/// What the samples showed.
+struct Certificate {
+  double max_speed = 0.0;        ///< m/s over the samples
+  double max_acc = 0.0;          ///< m/s² over the samples
+  double min_clearance_m = 0.0;  ///< least LocalGrid::clearanceBound over the samples (negative: left the window)
+  std::size_t samples = 0;
+  bool inside_window = false;  ///< every sample inside the grid's window
+  bool ok = false;             ///< all limits met: max_speed ≤ v_max, max_acc ≤ a_max, min_clearance ≥ radius
+};
+
+/// Samples traj from max(from_t, start) to its end every ≤ cfg.sample_dt (both ends included); precondition:
+/// cfg.validate() is ok and from_t is finite.
+Certificate certify(const Trajectory& traj, const LocalGrid& grid, const CertificateConfig& cfg, double from_t);
+
+}  // namespace omnitopo::planner

@@ -1,0 +1,39 @@
+#pragma once
+// The local planner's front end (spec/local.md LOCAL-3): the global node path, joined from the vehicle's position,
+// clipped to the horizon and the window; where a straight segment is blocked in the inflated grid, RRT-Connect
+// (solvers/ompl_front) in the window finds the way around to the clipped end.
+
+#include <vector>
+
+#include "core/result.h"
+#include "planner/local/local_grid.h"
+#include "solvers/ompl_front/rrt_connect.h"
+
+namespace omnitopo::planner {
+
+/// Front-end settings; validate() before use.
+struct FrontEndConfig {
+  double horizon_m = 2.5;      ///< the guide is cut after this much path length, metres
+  double window_edge_m = 0.3;  ///< and this far inside the window's faces, metres
+  double margin_m = 0.05;      ///< free means clearance ≥ vehicle radius + margin_m, metres
+  ompl_front::RrtConfig rrt;
+  /// Names the bad field.
+  Status validate() const;
+};
+
+/// A collision-free polyline in the window from the vehicle to the clipped guide end.
+struct FrontEndPath {
+  std::vector<Vec3> points;        ///< ≥ 2 points, the first the vehicle's position
+  bool reaches_guide_end = false;  ///< the last point is the guide's last point (not cut)
+  bool used_rrt = false;           ///< a blocked segment was replaced by an RRT-Connect path
+};
+
+/// [start, guide[k+1], ..., guide.back()] where segment k of the guide is the one nearest start (a guide of one
+/// point: [start, guide[0]]); repeated points dropped. Precondition: guide not empty.
+std::vector<Vec3> joinGuide(const Vec3& start, const std::vector<Vec3>& guide);
+
+/// Error when start is not free, no point of the clipped guide is free, or RRT-Connect finds no way.
+Result<FrontEndPath> frontEndPath(const LocalGrid& grid, const Vec3& start, const std::vector<Vec3>& guide,
+                                  const FrontEndConfig& cfg);
+
+}  // namespace omnitopo::planner

@@ -1,0 +1,93 @@
+#pragma once
+// The local grid (spec/local.md LOCAL-1, LOCAL-2; paper "Local Trajectory Planning"): a window around the
+// vehicle filled from ONE frame's points only (no history), with an exact Euclidean distance field to the
+// occupied cells for the optimiser's clearance and the certificate's bound. Memory is allocated once for the
+// configured window and reused frame to frame.
+//
+// What counts as an obstacle: only observed points (the paper's rule). Space the sensor did not see (beyond
+// its range, below its elevation band, behind a surface) is free inside the window; space outside the window
+// is not known at all, so nothing may leave it (queries outside return a negative clearance).
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/frame.h"
+#include "core/result.h"
+#include "solvers/trajectory/clearance_field.h"
+
+namespace omnitopo::planner {
+
+/// Window size and resolution; validate() before use.
+struct LocalGridConfig {
+  double size_xy = 6.0;          ///< window side in x and y, metres
+  double size_z = 3.0;           ///< window height, metres
+  double resolution = 0.1;       ///< cell side, metres
+  double vehicle_radius = 0.15;  ///< metres; free space is at least this far from every occupied cell
+  /// Names the bad field.
+  Status validate() const;
+};
+
+/// Counts of the last build.
+struct LocalGridStats {
+  std::size_t points_used = 0;        ///< points that fell inside the window
+  std::size_t points_outside = 0;     ///< finite points outside the window (ignored)
+  std::size_t points_non_finite = 0;  ///< NaN or Inf points (ignored)
+  std::size_t occupied_cells = 0;
+};
+
+/// A sliding-window occupancy grid with its distance field, rebuilt from each frame.
+class LocalGrid : public trajopt::ClearanceField {
+ public:
+  /// Error when cfg is invalid.
+  static Result<LocalGrid> create(const LocalGridConfig& cfg);
+
+  /// Rebuild from this frame only: the window is centred on the body (aligned to the resolution), clipped to
+  /// bounds_W when given (the flight volume). Error when the pose is not finite or the body is outside bounds_W.
+  Status build(const Frame& frame, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
+
+  /// The window of the last build (world frame, metres).
+  const Eigen::AlignedBox3d& window() const { return window_; }
+  bool inside(const Vec3& p_W) const { return window_.contains(p_W); }
+  /// Distance from p_W to the nearest occupied cell's centre, linearly interpolated between cell centres, less
+  /// half a cell diagonal (the point may lie anywhere in its cell); outside the window it falls with the
+  /// distance to the window. A large value (the window's diagonal) when nothing is occupied.
+  double clearance(const Vec3& p_W, Vec3* grad_W) const override;
+  /// A lower bound on the distance from p_W to any point of an occupied cell (exact Lipschitz bound from the
+  /// eight surrounding cell centres); negative outside the window.
+  double clearanceBound(const Vec3& p_W) const;
+  /// Inside the window and clearanceBound(p_W) ≥ vehicle_radius + margin.
+  bool free(const Vec3& p_W, double margin = 0.0) const;
+  /// The occupied cell's centre nearest to p_W among all cells (brute force; for tests), nullopt if none.
+  std::optional<Vec3> nearestOccupiedBruteForce(const Vec3& p_W) const;
+
+  const LocalGridConfig& config() const { return cfg_; }
+  const LocalGridStats& stats() const { return stats_; }
+  /// Bytes held (capacity of the buffers; constant after create()).
+  std::size_t bytes() const;
+  /// LOCAL-1, LOCAL-2: dimensions within capacity, occupied cells at distance 0, the field consistent.
+  void checkInvariants() const;
+
+ private:
+  explicit LocalGrid(const LocalGridConfig& cfg);
+  std::size_t index(int i, int j, int k) const { return (static_cast<std::size_t>(k) * ny_ + j) * nx_ + i; }
+  Vec3 centre(int i, int j, int k) const;
+  void computeDistanceField();
+  // Squared distance in cells at a cell clamped into the grid.
+  double dist2At(int i, int j, int k) const;
+
+  LocalGridConfig cfg_;
+  int cap_xy_ = 0, cap_z_ = 0;    // capacity in cells
+  int nx_ = 0, ny_ = 0, nz_ = 0;  // cells in use
+  Vec3 origin_ = Vec3::Zero();    // corner of cell (0, 0, 0)
+  Eigen::AlignedBox3d window_;
+  std::vector<unsigned char> occupied_;
+  std::vector<float> dist2_;             // squared distance to the nearest occupied centre, cells²
+  std::vector<double> line_f_, line_z_;  // 1-D transform scratch
+  std::vector<int> line_v_;
+  LocalGridStats stats_;
+};
+
+}  // namespace omnitopo::planner

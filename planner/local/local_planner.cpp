@@ -1,0 +1,192 @@
+#include "planner/local/local_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/local/reference_timing.h"
+
+namespace omnitopo::planner {
+
+namespace {
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool fraction(double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; }
+}  // namespace
+
+Status LocalPlannerConfig::validate() const {
+  if (Status s = grid.validate(); !s) return s;
+  if (Status s = front_end.validate(); !s) return s;
+  if (Status s = optimiser.validate(); !s) return s;
+  if (!(std::isfinite(weights.smoothness) && weights.smoothness >= 0.0 && std::isfinite(weights.guide) &&
+        weights.guide >= 0.0 && std::isfinite(weights.clearance) && weights.clearance >= 0.0 &&
+        std::isfinite(weights.feasibility) && weights.feasibility >= 0.0))
+    return Error{"must be finite and ≥ 0", "local_planner.weights"};
+  if (!positive(v_max)) return Error{"must be finite and positive", "local_planner.v_max"};
+  if (!positive(a_max)) return Error{"must be finite and positive", "local_planner.a_max"};
+  if (!fraction(limit_fraction)) return Error{"must be in (0, 1]", "local_planner.limit_fraction"};
+  if (!fraction(cruise_fraction)) return Error{"must be in (0, 1]", "local_planner.cruise_fraction"};
+  if (!positive(knot_interval_s)) return Error{"must be finite and positive", "local_planner.knot_interval_s"};
+  if (!positive(clearance_hard_m) || clearance_hard_m < grid.vehicle_radius)
+    return Error{"must be finite and ≥ grid.vehicle_radius", "local_planner.clearance_hard_m"};
+  if (!(std::isfinite(clearance_safe_m) && clearance_safe_m >= clearance_hard_m))
+    return Error{"must be finite and ≥ clearance_hard_m", "local_planner.clearance_safe_m"};
+  if (attempts < 1) return Error{"must be at least 1", "local_planner.attempts"};
+  if (!fraction(follower_speed_fraction)) return Error{"must be in (0, 1]", "local_planner.follower_speed_fraction"};
+  if (!(positive(sample_dt) && sample_dt <= 0.01)) return Error{"must be in (0, 0.01] s", "local_planner.sample_dt"};
+  if (!(std::isfinite(keep_min_remaining_s) && keep_min_remaining_s >= 0.0))
+    return Error{"must be finite and ≥ 0", "local_planner.keep_min_remaining_s"};
+  return Ok{};
+}
+
+LocalPlanner::LocalPlanner(const LocalPlannerConfig& cfg, LocalGrid grid, std::function<double()> clock)
+    : cfg_(cfg),
+      grid_(std::move(grid)),
+      clock_(std::move(clock)),
+      optimiser_(trajopt::makeOptimiser(cfg.backend, cfg.optimiser)) {}
+
+Result<LocalPlanner> LocalPlanner::create(const LocalPlannerConfig& cfg, std::function<double()> clock) {
+  if (Status s = cfg.validate(); !s) return s.error();
+  if (!clock) return Error{"a clock is needed to time the stages", "local_planner.clock"};
+  auto grid = LocalGrid::create(cfg.grid);
+  if (!grid.ok()) return grid.error();
+  return LocalPlanner(cfg, std::move(grid).value(), std::move(clock));
+}
+
+std::size_t LocalPlanner::bytes() const { return grid_.bytes() + (kept_ ? kept_->bytes() : 0); }
+
+std::optional<Trajectory> LocalPlanner::optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
+                                                 double time_scale, LocalPlanStats& stats) {
+  const double a_ref = 0.5 * cfg_.limit_fraction * cfg_.a_max;
+  const Vec3 dir = (path.back() - path.front()).norm() > 0.0 ? Vec3((path[1] - path[0]).normalized()) : Vec3::Zero();
+  const double stop_time = s.v.norm() / a_ref;
+  const ReferenceTiming timing(path, std::max(0.0, s.v.dot(dir)), cfg_.cruise_fraction * cfg_.v_max, a_ref, end_at_rest,
+                               std::max(4.0 * 0.5 * cfg_.knot_interval_s, stop_time), time_scale);
+  const int spans = std::max(4, static_cast<int>(std::ceil(timing.duration() / cfg_.knot_interval_s)));
+  trajopt::SplineProblem prob;
+  prob.p0 = s.p;
+  prob.v0 = s.v;
+  prob.a0 = s.a;
+  prob.p_end = path.back();
+  prob.end_at_rest = end_at_rest;
+  prob.dt = timing.duration() / spans;
+  for (int k = 0; k < spans + 3; ++k) prob.reference.push_back(timing.at((k - 1) * prob.dt));
+  prob.v_max = cfg_.limit_fraction * cfg_.v_max;
+  prob.a_max = cfg_.limit_fraction * cfg_.a_max;
+  prob.clearance_safe = cfg_.clearance_safe_m;
+  prob.clearance_hard = cfg_.clearance_hard_m;
+  prob.weights = cfg_.weights;
+  prob.field = &grid_;
+  auto r = optimiser_->optimise(prob);
+  ++stats.attempts;
+  if (!r.ok()) return std::nullopt;
+  stats.optimiser_iterations += r.value().iterations;
+  stats.cost = r.value().cost;
+  const trajopt::UniformBSpline spline{s.t, prob.dt, r.value().control};
+  std::vector<PolyPiece> pieces;
+  for (std::size_t i = 0; i < spline.spans(); ++i)
+    pieces.push_back(PolyPiece{s.t + static_cast<double>(i) * prob.dt, prob.dt, spline.span(i)});
+  auto traj = Trajectory::fromPieces(pieces);
+  if (!traj.ok()) return std::nullopt;
+  OMNITOPO_ENSURES(
+      "LOCAL-5", (traj.value().position(s.t) - s.p).norm() < 1e-6 && (traj.value().velocity(s.t) - s.v).norm() < 1e-6);
+  // A free end velocity is followed by braking, so that the trajectory as flown ends at rest.
+  return end_at_rest ? traj.value() : traj.value().brakeAt(traj.value().endTime(), cfg_.a_max);
+}
+
+void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const {
+  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
+  out.stats.failed = true;
+  if (path.size() >= 2) {
+    std::vector<Vec3> points{stop.endPosition()};
+    points.insert(points.end(), path.begin() + 1, path.end());
+    auto follow = Trajectory::restToRest(points, stop.endTime(), cfg_.follower_speed_fraction * cfg_.v_max, cfg_.a_max);
+    if (follow.ok()) {
+      const Trajectory t = stop.then(follow.value());
+      const Certificate c = certify(t, grid_, cc, s.t);
+      if (c.ok) {
+        out.trajectory = t;
+        out.certificate = c;
+        out.stats.fallback = Fallback::Follower;
+        return;
+      }
+    }
+  }
+  out.trajectory = stop;
+  out.certificate = certify(stop, grid_, cc, s.t);
+  out.stats.fallback = Fallback::Stop;
+}
+
+Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
+                                     bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W) {
+  if (!(std::isfinite(state.t) && state.p.allFinite() && state.v.allFinite() && state.a.allFinite()))
+    return Error{"must be finite", "local_planner.state"};
+  if (guide_W.empty()) return Error{"needs at least one point", "local_planner.guide"};
+  for (std::size_t k = 0; k < guide_W.size(); ++k)
+    if (!guide_W[k].allFinite()) return Error{"is not finite", "local_planner.guide[" + std::to_string(k) + "]"};
+  OMNITOPO_EXPECTS("LOCAL-7", !guide_W.empty() && state.p.allFinite() && state.v.allFinite());
+  const double t_begin = clock_();
+  LocalPlan out;
+  if (Status s = grid_.build(frame, bounds_W); !s) return s.error();
+  const double t_grid = clock_();
+  out.stats.grid_ms = (t_grid - t_begin) * 1e3;
+  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  auto finish = [&](LocalPlan& plan) {
+    const Certificate& c = plan.certificate;
+    OMNITOPO_ENSURES("LOCAL-6", (plan.trajectory.position(state.t) - state.p).norm() < 1e-6 &&
+                                    (!c.ok || (c.inside_window && c.max_speed <= cfg_.v_max * (1.0 + 1e-9) &&
+                                               c.max_acc <= cfg_.a_max * (1.0 + 1e-9) &&
+                                               c.min_clearance_m >= cfg_.grid.vehicle_radius)));
+    plan.stats.total_ms = (clock_() - t_begin) * 1e3;
+    return std::move(plan);
+  };
+
+  // Fast path: the last certified plan is for the same goal, is being flown, still has enough left, and still
+  // passes the certificate on this frame's grid.
+  if (kept_ && (kept_goal_ - guide_W.back()).norm() < 1e-6 && state.t >= kept_->startTime() &&
+      (kept_->position(state.t) - state.p).norm() < 0.02 && (kept_->velocity(state.t) - state.v).norm() < 0.05 &&
+      (kept_final_ || kept_until_ - state.t >= cfg_.keep_min_remaining_s)) {
+    const Certificate c = certify(*kept_, grid_, cc, state.t);
+    out.stats.certify_ms = (clock_() - t_grid) * 1e3;
+    if (c.ok) {
+      out.trajectory = *kept_;
+      out.certificate = c;
+      out.stats.fast_path = true;
+      return finish(out);
+    }
+  }
+  kept_.reset();
+
+  const double t_front = clock_();
+  auto front = frontEndPath(grid_, state.p, guide_W, cfg_.front_end);
+  out.stats.front_end_ms = (clock_() - t_front) * 1e3;
+  if (!front.ok()) {
+    fallBack(state, {}, out);
+    return finish(out);
+  }
+  out.front_path = front.value().points;
+  out.stats.used_rrt = front.value().used_rrt;
+  const bool rest = is_final_target && front.value().reaches_guide_end;
+  for (int attempt = 0; attempt < cfg_.attempts; ++attempt) {
+    const double t_opt = clock_();
+    const bool end_at_rest = rest || attempt > 0;  // a braking tail that fails is retried ending at rest
+    auto traj = optimise(state, out.front_path, end_at_rest, std::pow(1.5, attempt), out.stats);
+    const double t_cert = clock_();
+    out.stats.optimise_ms += (t_cert - t_opt) * 1e3;
+    if (!traj) continue;
+    const Certificate c = certify(*traj, grid_, cc, state.t);
+    out.stats.certify_ms += (clock_() - t_cert) * 1e3;
+    if (!c.ok) continue;
+    out.trajectory = *traj;
+    out.certificate = c;
+    kept_ = *traj;
+    kept_goal_ = guide_W.back();
+    kept_final_ = end_at_rest && rest;
+    kept_until_ =
+        traj->pieces().empty() ? traj->endTime() : traj->pieces().back().t_start + traj->pieces().back().duration;
+    return finish(out);
+  }
+  fallBack(state, out.front_path, out);
+  return finish(out);
+}
+
+}  // namespace omnitopo::planner

@@ -1,0 +1,127 @@
+#pragma once
+// The local planner (spec/local.md LOCAL-6, LOCAL-7; paper "Local Trajectory Planning"): per frame a local grid
+// from that frame only, the front-end path along the global node path, a B-spline optimised by the chosen
+// backend (NLopt or Ipopt), and a certificate checked on the resulting Trajectory before it is returned.
+//
+// How the explorer calls it (planner/explorer.cpp), once per frame or whenever it re-plans:
+//
+//   // once: auto lp = LocalPlanner::create(LocalPlannerConfig{}, clock);   // clock: as Explorer's
+//   const VehicleState s{frame.stamp_s, trajectory_.position(t), trajectory_.velocity(t),
+//                        trajectory_.acceleration(t)};                       // the state being flown at t
+//   auto r = lp.plan(frame, s, node_positions_W, /*is_final_target=*/true);  // node path to the target
+//   if (!r.ok()) ... bad input (non-finite state, empty guide): keep the old trajectory, report r.error()
+//   trajectory_ = r.value().trajectory;   // starts at s.t with s's position and velocity (no jump)
+//   r.value().certificate  -> report.json trajectory block (max_speed, max_acc, min_clearance_m)
+//   r.value().stats        -> failures / fallbacks counts, timing_ms.local_traj (stats.total_ms)
+//   lp.bytes()             -> memory_bytes.local_grid
+//
+// trajectory is always safe to hand to the vehicle in the sense below; it ends at rest, so a caller that stops
+// re-planning stops the vehicle. When stats.failed, the planner already fell back (stats.fallback):
+//   Follower: brake to rest, then the straight-segment follower (Trajectory::restToRest) along the front-end
+//             path at follower_speed_fraction * v_max, used only when it passes the certificate;
+//   Stop:     brake to rest at a_max along the current velocity (hold when at rest); its certificate is
+//             reported as it is (ok may be false: the start is inside an inflated obstacle, say) and the caller
+//             should re-plan on the next frame.
+// certificate.ok is true exactly when the returned trajectory passed the certificate.
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "planner/local/certificate.h"
+#include "planner/local/front_end.h"
+#include "planner/local/local_grid.h"
+#include "solvers/trajectory/optimiser.h"
+
+namespace omnitopo::planner {
+
+/// Everything the local planner needs; validate() before use. Defaults: the paper's 2 m/s, 2 m/s², NLopt.
+struct LocalPlannerConfig {
+  LocalGridConfig grid;
+  FrontEndConfig front_end;
+  trajopt::Backend backend = trajopt::Backend::NLopt;
+  trajopt::OptimiserOptions optimiser;
+  trajopt::Weights weights;
+  double v_max = 2.0;                    ///< m/s, certified
+  double a_max = 2.0;                    ///< m/s², certified
+  double limit_fraction = 0.9;           ///< the optimiser's control polygon aims at this fraction of the limits
+  double cruise_fraction = 0.8;          ///< the reference timing cruises at this fraction of v_max
+  double knot_interval_s = 0.2;          ///< B-spline knot interval the timing aims at, seconds
+  double clearance_safe_m = 0.45;        ///< soft clearance target of the optimiser, metres
+  double clearance_hard_m = 0.3;         ///< hard clearance at the optimiser's samples, metres
+  int attempts = 3;                      ///< optimisations per call, each with 1.5x more time than the last
+  double follower_speed_fraction = 0.5;  ///< speed of the Follower fallback, fraction of v_max
+  double sample_dt = 0.01;               ///< certificate sampling, seconds
+  double keep_min_remaining_s = 1.0;     ///< fast path: keep the last plan while this much of it is left
+  /// Names the bad field.
+  Status validate() const;
+};
+
+/// The state the new trajectory starts from (world frame).
+struct VehicleState {
+  double t = 0.0;         ///< seconds
+  Vec3 p = Vec3::Zero();  ///< metres
+  Vec3 v = Vec3::Zero();  ///< m/s
+  Vec3 a = Vec3::Zero();  ///< m/s²
+};
+
+/// Which fallback was flown.
+enum class Fallback { None, Follower, Stop };
+
+/// Counts and times of one call.
+struct LocalPlanStats {
+  int optimiser_iterations = 0;  ///< summed over the attempts
+  int attempts = 0;              ///< optimisations run
+  double cost = 0.0;             ///< penalised cost of the last optimisation
+  bool fast_path = false;        ///< the previous plan was still certified and kept
+  bool used_rrt = false;         ///< the front end needed RRT-Connect
+  bool failed = false;           ///< no optimised trajectory passed the certificate
+  Fallback fallback = Fallback::None;
+  double grid_ms = 0.0, front_end_ms = 0.0, optimise_ms = 0.0, certify_ms = 0.0, total_ms = 0.0;
+};
+
+/// One call's answer.
+struct LocalPlan {
+  Trajectory trajectory = Trajectory::hold(Vec3::Zero(), 0.0);  ///< from the given state at its time
+  Certificate certificate;                                      ///< of trajectory, from the given time on
+  LocalPlanStats stats;
+  std::vector<Vec3> front_path;  ///< the front-end polyline (empty when it failed)
+};
+
+/// The local planner; holds its grid and the last certified plan between calls.
+class LocalPlanner {
+ public:
+  /// clock: monotonic seconds, used only to time the stages (never to decide anything).
+  static Result<LocalPlanner> create(const LocalPlannerConfig& cfg, std::function<double()> clock);
+
+  /// Plan from `state` along `guide_W` (the global node path, ≥ 1 point) using only `frame`'s points; ends at
+  /// rest when the clipped guide ends at its last point and is_final_target. bounds_W: the flight volume, if
+  /// known. Error for bad input (non-finite state, empty or non-finite guide, bad pose); otherwise a plan.
+  Result<LocalPlan> plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
+                         bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
+
+  const LocalGrid& grid() const { return grid_; }
+  const LocalPlannerConfig& config() const { return cfg_; }
+  /// Bytes held: the grid, the kept plan.
+  std::size_t bytes() const;
+
+ private:
+  LocalPlanner(const LocalPlannerConfig& cfg, LocalGrid grid, std::function<double()> clock);
+  // One optimisation of the front-end path; nullopt when the backend could not run.
+  std::optional<Trajectory> optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
+                                     double time_scale, LocalPlanStats& stats);
+  void fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const;
+
+  LocalPlannerConfig cfg_;
+  LocalGrid grid_;
+  std::function<double()> clock_;
+  std::unique_ptr<trajopt::TrajectoryOptimiser> optimiser_;
+  std::optional<Trajectory> kept_;  // the last certified optimised plan
+  Vec3 kept_goal_ = Vec3::Zero();   // the guide's last point it was planned for
+  double kept_until_ = 0.0;         // when its optimised part ends (a braking tail may follow)
+  bool kept_final_ = false;         // it ends at rest at kept_goal_
+};
+
+}  // namespace omnitopo::planner

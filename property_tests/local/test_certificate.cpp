@@ -1,0 +1,104 @@
+// The certificate rejects every generated violation of a limit and accepts what meets them (spec/local.md
+// LOCAL-4).
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+#include "planner/local/certificate.h"
+#include "scenes.h"
+
+using namespace omnitopo;
+using namespace omnitopo::planner;
+
+namespace {
+
+LocalGrid gridWith(const std::vector<Vec3>& pts_W) {
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  EXPECT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts_W)).ok());
+  return grid;
+}
+
+// A straight rest-to-rest flight from the origin, 1-2.5 m long, in a random horizontal direction.
+Vec3 genEnd() {
+  const double yaw = *rc::gen::inRange(0, 628) / 100.0, L = *rc::gen::inRange(100, 250) / 100.0;
+  return L * Vec3(std::cos(yaw), std::sin(yaw), 0.0);
+}
+
+const CertificateConfig kLimits{2.0, 2.0, 0.01};
+
+}  // namespace
+
+// spec: LOCAL-4
+RC_GTEST_PROP(Certificate, acceptsAFlightWithinEveryLimit, ()) {
+  const LocalGrid grid = gridWith({});
+  const double v = *rc::gen::inRange(50, 200) / 100.0, a = *rc::gen::inRange(50, 200) / 100.0;
+  const Trajectory t = Trajectory::restToRest({Vec3::Zero(), genEnd()}, 1.0, v, a).value();
+  const Certificate c = certify(t, grid, kLimits, 1.0);
+  RC_ASSERT(c.ok);
+  RC_ASSERT(c.max_speed <= v * (1 + 1e-9));
+  RC_ASSERT(c.max_acc <= a * (1 + 1e-9));
+  RC_ASSERT(c.samples >= static_cast<std::size_t>((t.endTime() - 1.0) / 0.01));
+}
+
+// spec: LOCAL-4
+RC_GTEST_PROP(Certificate, rejectsTooFast, ()) {
+  const LocalGrid grid = gridWith({});
+  const double over = 1.0 + *rc::gen::inRange(1, 100) / 100.0;
+  // Long enough to reach the speed: 2.5 m at up to 4 m/s needs a ≥ v²/L.
+  const Vec3 end = genEnd().normalized() * 2.5;
+  const Trajectory t = Trajectory::restToRest({Vec3::Zero(), end}, 0.0, 2.0 * over, 2.0 * over * over * 1.6).value();
+  const Certificate c = certify(t, grid, CertificateConfig{2.0, 100.0, 0.01}, 0.0);
+  RC_ASSERT(!c.ok);
+  RC_ASSERT(c.max_speed > 2.0);
+}
+
+// spec: LOCAL-4
+RC_GTEST_PROP(Certificate, rejectsTooMuchAcceleration, ()) {
+  const LocalGrid grid = gridWith({});
+  const double over = 2.0 * (1.0 + *rc::gen::inRange(1, 100) / 100.0);
+  // The violation is in the second part of the flight only.
+  const Trajectory first = Trajectory::restToRest({Vec3::Zero(), Vec3(0.5, 0, 0)}, 0.0, 1.0, 1.0).value();
+  const Trajectory second =
+      Trajectory::restToRest({first.endPosition(), first.endPosition() + genEnd() * 0.4}, first.endTime(), 1.0, over)
+          .value();
+  const Certificate c = certify(first.then(second), grid, kLimits, 0.0);
+  RC_ASSERT(!c.ok);
+  RC_ASSERT(c.max_acc > 2.0);
+  RC_ASSERT(certify(first, grid, kLimits, 0.0).ok);
+}
+
+// spec: LOCAL-4
+RC_GTEST_PROP(Certificate, rejectsAFlightThroughAnObstacle, ()) {
+  const Vec3 end = genEnd();
+  const double where = *rc::gen::inRange(30, 90) / 100.0;
+  const double off = *rc::gen::inRange(0, 14) / 100.0;  // the point is nearer than the 0.15 m radius
+  const Vec3 side = Vec3(-end.y(), end.x(), 0).normalized();
+  const LocalGrid grid = gridWith({where * end + off * side});
+  const Trajectory t = Trajectory::restToRest({Vec3::Zero(), end}, 0.0, 1.0, 1.0).value();
+  const Certificate c = certify(t, grid, kLimits, 0.0);
+  RC_ASSERT(!c.ok);
+  RC_ASSERT(c.min_clearance_m < grid.config().vehicle_radius);
+}
+
+// spec: LOCAL-4
+RC_GTEST_PROP(Certificate, rejectsLeavingTheWindow, ()) {
+  const LocalGrid grid = gridWith({});
+  const double yaw = *rc::gen::inRange(0, 628) / 100.0;
+  const Vec3 end = 4.0 * Vec3(std::cos(yaw), std::sin(yaw), 0.0);
+  const Trajectory t = Trajectory::restToRest({Vec3::Zero(), end}, 0.0, 1.0, 1.0).value();
+  const Certificate c = certify(t, grid, kLimits, 0.0);
+  RC_ASSERT(!c.ok);
+  RC_ASSERT(!c.inside_window);
+}
+
+// spec: LOCAL-4
+TEST(Certificate, checksOnlyFromTheGivenTime) {
+  const LocalGrid grid = gridWith({Vec3(0.05, 0, 0)});
+  const Trajectory t = Trajectory::restToRest({Vec3::Zero(), Vec3(2, 0, 0)}, 0.0, 1.0, 1.0).value();
+  EXPECT_FALSE(certify(t, grid, kLimits, 0.0).ok);
+  EXPECT_TRUE(certify(t, grid, kLimits, 1.5).ok);
+  EXPECT_EQ(CertificateConfig({2.0, 2.0, 0.02}).validate().error().where, "certificate.sample_dt");
+  EXPECT_EQ(CertificateConfig({0.0, 2.0, 0.01}).validate().error().where, "certificate.v_max");
+}

@@ -1,0 +1,25 @@
+#pragma once
+// Ipopt backend: interior point (Ipopt's C++ TNLP interface) with the objective of SplineCost and its speed,
+// acceleration and clearance constraints explicit (c ≤ 0); the Gauss-Newton Hessian of SplineCost, dense Jacobian
+// (a few dozen variables).
+
+#include <memory>
+
+#include "solvers/trajectory/optimiser.h"
+
+namespace omnitopo::trajopt {
+
+/// Ipopt on the constrained problem.
+class IpoptOptimiser : public TrajectoryOptimiser {
+ public:
+  explicit IpoptOptimiser(const OptimiserOptions& options) : options_(options) {}
+  Result<OptimiserResult> optimise(const SplineProblem& problem) override;
+  OptimiserSpecs specs() const override { return {"ipopt", true, true}; }
+
+ private:
+  OptimiserOptions options_;
+  struct App;  // the Ipopt application, created on the first solve and reused
+  std::shared_ptr<App> app_;
+};
+
+}  // namespace omnitopo::trajopt

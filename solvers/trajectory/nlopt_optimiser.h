@@ -1,0 +1,19 @@
+#pragma once
+// NLopt backend: L-BFGS on SplineCost::penalised (constraints as quadratic penalties).
+
+#include "solvers/trajectory/optimiser.h"
+
+namespace omnitopo::trajopt {
+
+/// L-BFGS (NLopt LD_LBFGS) on the penalised cost.
+class NloptOptimiser : public TrajectoryOptimiser {
+ public:
+  explicit NloptOptimiser(const OptimiserOptions& options) : options_(options) {}
+  Result<OptimiserResult> optimise(const SplineProblem& problem) override;
+  OptimiserSpecs specs() const override { return {"nlopt-lbfgs", false, true}; }
+
+ private:
+  OptimiserOptions options_;
+};
+
+}  // namespace omnitopo::trajopt
