@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "harness/cli/atsp_command.h"
+#include "harness/cli/bench_command.h"
 #include "harness/cli/demo_command.h"
 #include "harness/cli/explore_command.h"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   CLI::App app{"omnitopo: UAV exploration on a sparse topological map"};
   app.require_subcommand(1);
   omnitopo::cli::registerAtspCommand(app);
+  omnitopo::cli::registerBenchCommand(app);
   omnitopo::cli::registerDemoCommand(app);
   omnitopo::cli::registerExploreCommands(app);
   try {

@@ -14,6 +14,9 @@ Status SensorLayout::validate() const {
     return Error{"need -90 <= min <= max <= 90", "elevation_min_deg"};
   if (!(elevation_step_deg > 0.0)) return Error{"must be positive", "elevation_step_deg"};
   if (!(std::isfinite(d_max) && d_max > 0.0)) return Error{"must be positive", "d_max"};
+  if (!(std::isfinite(range_noise_k) && range_noise_k >= 0.0)) return Error{"must be >= 0", "range_noise_k"};
+  if (!(std::isfinite(free_margin_sigmas) && free_margin_sigmas >= 0.0))
+    return Error{"must be >= 0", "free_margin_sigmas"};
   return Ok{};
 }
 
@@ -31,40 +34,76 @@ FrameFusion::FrameFusion(const SensorLayout& layout) : layout_(layout) {
   range_.assign(dirs_B_.size(), -1.0f);
 }
 
+double FrameFusion::margin(double range) const {
+  return layout_.free_margin_sigmas * layout_.range_noise_k * range * range;
+}
+
 CellBox FrameFusion::fuse(OccupancyGrid& grid, const Frame& frame) {
   const Vec3 o = frame.T_W_B.translation();
   const Eigen::Matrix3d R = frame.T_W_B.linear();
   std::fill(range_.begin(), range_.end(), -1.0f);
   grid.beginFrame();
+  auto slot = [&](int a, int e) { return static_cast<std::size_t>(((a + n_az_) % n_az_) * n_el_ + e); };
   for (const Point3f& p : frame.points_B) {
     const Vec3 p_B = p.cast<double>();
     const double r = p_B.norm();
     if (!(r > 0.0) || !std::isfinite(r)) continue;
-    grid.addRay(o, o + R * p_B, true);
     // The ray this return belongs to (returns lie on the sensor's ray directions).
     double az = std::atan2(p_B.y(), p_B.x()) / kDeg;
     if (az < 0.0) az += 360.0;
     const int a = static_cast<int>(std::lround(az / layout_.azimuth_step_deg)) % n_az_;
     const double el = std::asin(std::clamp(p_B.z() / r, -1.0, 1.0)) / kDeg;
     const auto e = static_cast<int>(std::lround((el - layout_.elevation_min_deg) / layout_.elevation_step_deg));
-    if (e >= 0 && e < n_el_) range_[static_cast<std::size_t>(a * n_el_ + e)] = static_cast<float>(r);
+    if (e >= 0 && e < n_el_) {
+      range_[slot(a, e)] = static_cast<float>(r);
+    } else {  // outside the layout's band: fused as it is
+      const Vec3 free_end = o + R * (p_B * std::max(0.0, 1.0 - margin(r) / r));
+      grid.addFree(o, free_end);
+      grid.addSeen(free_end, o + R * p_B);
+      grid.addHit(o + R * p_B);
+    }
   }
+  // Speckle filter: a return no returned neighbour agrees with is dropped (marked -2).
   for (int a = 0; a < n_az_; ++a)
     for (int e = 0; e < n_el_; ++e) {
-      const std::size_t k = static_cast<std::size_t>(a * n_el_ + e);
-      if (range_[k] >= 0.0f) continue;
+      const float r = range_[slot(a, e)];
+      if (r < 0.0f) continue;
+      const double tol = std::max(0.3, 1.5 * margin(r));
+      int returned = 0, agreeing = 0;
+      for (const auto& [da, de] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+        if (e + de < 0 || e + de >= n_el_) continue;
+        const float rn = range_[slot(a + da, e + de)];
+        if (rn < 0.0f) continue;  // no return, or dropped already
+        ++returned;
+        agreeing += std::abs(rn - r) <= tol ? 1 : 0;
+      }
+      if (returned >= 2 && agreeing == 0) range_[slot(a, e)] = -2.0f;
+    }
+  for (int a = 0; a < n_az_; ++a)
+    for (int e = 0; e < n_el_; ++e) {
+      const Vec3 d_W = R * dirs_B_[slot(a, e)];
+      const float r = range_[slot(a, e)];
+      if (r >= 0.0f) {
+        const double free = std::max(0.0, r - margin(r));
+        if (free > 0.0) grid.addFree(o, o + free * d_W);
+        grid.addSeen(o + free * d_W, o + static_cast<double>(r) * d_W);
+        grid.addHit(o + static_cast<double>(r) * d_W);
+        continue;
+      }
       double reach = layout_.d_max;
-      auto neighbour = [&](int na, int ne) {
-        if (ne < 0 || ne >= n_el_) return;
-        const float r = range_[static_cast<std::size_t>(((na + n_az_) % n_az_) * n_el_ + ne)];
-        if (r >= 0.0f) reach = std::min(reach, static_cast<double>(r));
-      };
-      neighbour(a - 1, e);
-      neighbour(a + 1, e);
-      neighbour(a, e - 1);
-      neighbour(a, e + 1);
-      if (reach < layout_.d_max) reach -= grid.resolution();  // stop a cell short of the neighbours' surface
-      if (reach > 0.0) grid.addRay(o, o + R * (reach * dirs_B_[k]), false);
+      bool capped = false;
+      for (const auto& [da, de] : {std::pair{-1, 0}, std::pair{1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+        if (e + de < 0 || e + de >= n_el_) continue;
+        const float rn = range_[slot(a + da, e + de)];
+        if (rn >= 0.0f && rn < reach) {
+          reach = rn;
+          capped = true;
+        }
+      }
+      // A cell short of the neighbours' surface, and the noise margin of that range.
+      const double free = std::max(0.0, reach - margin(reach) - (capped ? grid.resolution() : 0.0));
+      if (free > 0.0) grid.addFree(o, o + free * d_W);
+      if (capped) grid.addSeen(o + free * d_W, o + reach * d_W);
     }
   return grid.endFrame();
 }

@@ -96,18 +96,27 @@ void OccupancyGrid::touch(std::size_t i, bool hit) {
   if (hit) hit_.set(i);
 }
 
-void OccupancyGrid::addRay(const Vec3& from, const Vec3& to, bool hit) {
-  const Cell end = cellOf(to);
-  const bool end_inside = inGrid(end);
+void OccupancyGrid::addFree(const Vec3& from, const Vec3& to) {
   traverseSegment(origin_, cfg_.resolution, dims_, from, to, [&](const Cell& c) {
-    if (end_inside && c == end) return;
     touch(index(c), false);
     frame_box_.extend(c);
   });
-  if (end_inside) {
-    touch(index(end), hit);
-    frame_box_.extend(end);
-  }
+}
+
+void OccupancyGrid::addSeen(const Vec3& from, const Vec3& to) {
+  traverseSegment(origin_, cfg_.resolution, dims_, from, to, [&](const Cell& c) {
+    std::int8_t& l = logodds_[index(c)];
+    if (l != kUnobserved) return;
+    l = 0;
+    frame_box_.extend(c);
+  });
+}
+
+void OccupancyGrid::addHit(const Vec3& p) {
+  const Cell c = cellOf(p);
+  if (!inGrid(c)) return;
+  touch(index(c), true);
+  frame_box_.extend(c);
 }
 
 CellBox OccupancyGrid::endFrame() {

@@ -80,9 +80,14 @@ class OccupancyGrid {
   std::int8_t logOdds(std::size_t i) const noexcept { return logodds_[i]; }
 
   void beginFrame();
-  /// One ray from `from` to `to` (world, metres): every cell it passes through before `to`'s cell gets a miss,
-  /// `to`'s cell a hit when `hit` (a miss otherwise). Parts outside the grid are ignored.
-  void addRay(const Vec3& from, const Vec3& to, bool hit);
+  /// Every cell the segment from -> to (world, metres) passes through gets a miss this frame; parts outside the
+  /// grid are ignored.
+  void addFree(const Vec3& from, const Vec3& to);
+  /// Every unobserved cell along from -> to becomes observed with even evidence (Unknown, but no longer a
+  /// frontier's unknown side): the band a return's range noise leaves undecided in front of a surface.
+  void addSeen(const Vec3& from, const Vec3& to);
+  /// The cell containing p gets a hit this frame (winning over misses); nothing when p is outside the grid.
+  void addHit(const Vec3& p);
   /// Applies the frame's updates; returns the box of cells it changed the evidence of.
   CellBox endFrame();
 

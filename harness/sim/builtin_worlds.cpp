@@ -53,6 +53,14 @@ Status ForestConfig::validate() const {
   return Ok{};
 }
 
+TunnelConfig tunnelOfLength(double length_m) {
+  OMNITOPO_EXPECTS("SIM-7", std::isfinite(length_m) && length_m >= 10.0);
+  TunnelConfig cfg;
+  cfg.size_x = length_m;
+  cfg.junctions_x = std::max(1, static_cast<int>(std::lround(length_m / 20.0)));
+  return cfg;
+}
+
 World makeTunnel(const TunnelConfig& cfg, std::uint64_t seed) {
   OMNITOPO_EXPECTS("SIM-7", cfg.validate().ok());
   std::mt19937_64 rng = seededRng(seed, 0x7475'6e6eULL);

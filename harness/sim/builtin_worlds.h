@@ -36,6 +36,9 @@ struct ForestConfig {
   Status validate() const;
 };
 
+/// The built-in tunnel stretched to length_m (x) with one junction column per 20 m (at least one), for the
+/// scaling benchmark; 120 m gives the default TunnelConfig. Precondition: length_m >= 10.
+TunnelConfig tunnelOfLength(double length_m);
 /// A tunnel network of the given size; precondition: cfg.validate() is ok.
 World makeTunnel(const TunnelConfig& cfg, std::uint64_t seed);
 /// A forest; precondition: cfg.validate() is ok.

@@ -1,0 +1,41 @@
+#pragma once
+// `omnitopo bench`: both methods on the same worlds, seeds and frames, each run in a forked child process (its
+// peak RSS is the child's own, and a crash stays in the child); the paper's Table I (map memory) and Table II
+// (ms per iteration) side by side, coverage and explored volume over time, per-run outcomes and a tunnel-length
+// scaling table, as DIR/bench.md, DIR/bench.json and PNG plots.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "harness/bench/method_run.h"
+
+namespace omnitopo::bench {
+
+/// One world of the benchmark.
+struct Scenario {
+  std::string name;  ///< as tables print it
+  WorldSpec world;
+  std::vector<std::uint64_t> seeds;  ///< each run once per method
+  double max_sim_time_s = 1800.0;
+  double tunnel_length_m = 0.0;  ///< > 0: a row of the scaling table (seed 1)
+};
+
+/// The scenarios: quick (a small corridor and a 30 m tunnel, short runs) or full (tunnel and forest at the
+/// paper's sizes with 3 seeds, every world of shared_dir/worlds with 1, tunnels of 30, 60, 240 m with 1).
+std::vector<Scenario> benchScenarios(bool quick, const std::string& shared_dir);
+
+/// How a bench is run.
+struct BenchOptions {
+  bool quick = false;
+  std::string out_dir = "out/bench";
+  std::string shared_dir;  ///< the shared folder (worlds)
+  int jobs = 1;            ///< children at a time; 1 keeps timings free of contention
+  explore::RunConfig config = explore::defaultRunConfig();
+};
+
+/// Runs everything and writes the outputs; progress on stderr. Error when nothing could be written.
+Status runBench(const BenchOptions& options);
+
+}  // namespace omnitopo::bench

@@ -1,0 +1,132 @@
+#include "harness/bench/dense_report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "harness/explore/run_report.h"
+#include "harness/report/line_plot.h"
+#include "harness/report/top_down_map.h"
+
+namespace omnitopo::bench {
+
+namespace {
+nlohmann::json timingJson(const std::vector<planner::IterationTiming>& t, double planner::IterationTiming::*field) {
+  std::vector<double> v;
+  v.reserve(t.size());
+  for (const auto& x : t) v.push_back(x.*field);
+  const explore::TimingSummary s = explore::summarise(std::move(v));
+  return {{"median", s.median}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
+}
+
+report::Point2 xy(const Vec3& p) { return {p.x(), p.y()}; }
+}  // namespace
+
+nlohmann::json denseReport(const std::string& world, std::uint64_t seed, const explore::RunRecord& rec,
+                           const dense::DenseExplorer& explorer) {
+  const dense::DenseStats& st = explorer.stats();
+  nlohmann::json j;
+  j["world"] = world;
+  j["method"] = explorer.name();
+  j["seed"] = seed;
+  j["finished"] = rec.finished;
+  j["timed_out"] = rec.timed_out;
+  j["collisions"] = rec.collisions;
+  if (rec.first_collision)
+    j["first_collision"] = {rec.first_collision->x(), rec.first_collision->y(), rec.first_collision->z()};
+  j["sim_time_s"] = rec.sim_time_s;
+  j["path_length_m"] = rec.path_length_m;
+  j["coverage"] = rec.coverage;
+  j["explored_volume_m3"] = rec.explored_volume_m3;
+  j["reachable_volume_m3"] = rec.reachable_volume_m3;
+  j["iterations"] = rec.iterations;
+  j["timing_ms"] = {{"map_update", timingJson(rec.timings, &planner::IterationTiming::map_update_ms)},
+                    {"global_path", timingJson(rec.timings, &planner::IterationTiming::global_path_ms)},
+                    {"local_traj", timingJson(rec.timings, &planner::IterationTiming::local_traj_ms)},
+                    {"total", timingJson(rec.timings, &planner::IterationTiming::total_ms)}};
+  j["memory_bytes"] = {{"graph", rec.peak_memory.graph},
+                       {"local_grid", rec.peak_memory.local_grid},
+                       {"total_map", rec.peak_memory.total()}};
+  const dense::OccupancyGrid& g = explorer.grid();
+  j["graph"] = {{"grid_cells", g.cellCount()},
+                {"frontier_cells", explorer.frontiers().frontierCount()},
+                {"clusters_last_plan", st.last_clusters},
+                {"dormant_clusters", st.dormant_clusters},
+                {"replans", st.plans},
+                {"atsp_calls", st.atsp_calls},
+                {"arrivals", st.arrivals},
+                {"covered_replans", st.covered_replans},
+                {"blocked_stops", st.blocked_stops},
+                {"no_start", st.no_start}};
+  j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
+  return j;
+}
+
+Status writeDenseRunFiles(const std::string& dir, const nlohmann::json& report, const explore::RunRecord& rec,
+                          const sim::World& world, const sim::GroundTruth& gt, const sim::CoverageTracker& tracker,
+                          const dense::DenseExplorer& explorer) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Error{"cannot create the output directory: " + ec.message(), dir};
+  {
+    std::ofstream out(dir + "/report.json");
+    if (!out) return Error{"cannot write", dir + "/report.json"};
+    out << report.dump(2) << "\n";
+  }
+  {
+    std::ofstream out(dir + "/progress.csv");
+    if (!out) return Error{"cannot write", dir + "/progress.csv"};
+    out << "sim_time_s,coverage,explored_volume_m3,path_length_m,waypoints,frontiers\n";
+    for (const explore::ProgressRow& r : rec.progress)
+      out << r.sim_time_s << "," << r.coverage << "," << r.explored_volume_m3 << "," << r.path_length_m << ","
+          << r.waypoints << "," << r.frontiers << "\n";
+  }
+  report::LinePlot plot;
+  plot.title = world.name + ": coverage over time (dense)";
+  plot.x_label = "sim time [s]";
+  plot.y_label = "coverage [%]";
+  plot.y_range = report::AxisRange{0.0, 100.0};
+  report::Series cov;
+  cov.name = "dense";
+  for (const explore::ProgressRow& r : rec.progress) {
+    cov.x.push_back(r.sim_time_s);
+    cov.y.push_back(100.0 * r.coverage);
+  }
+  if (cov.x.size() < 2) {
+    cov.x.push_back(rec.sim_time_s + 1.0);
+    cov.y.push_back(100.0 * rec.coverage);
+  }
+  plot.series.push_back(cov);
+  if (Status s = report::plotSeries(plot, dir + "/coverage.png"); !s) return s;
+
+  report::TopDownMap map;
+  map.title = world.name + ": dense (" + std::to_string(explorer.targets().size()) + " viewpoints flown to, coverage " +
+              std::to_string(static_cast<int>(std::lround(100.0 * rec.coverage))) + "%)";
+  map.bounds =
+      report::Bounds2{{world.bounds.min.x(), world.bounds.min.y()}, {world.bounds.max.x(), world.bounds.max.y()}};
+  report::OccupancySlice s;
+  s.resolution_m = gt.resolution();
+  s.origin = {world.bounds.min.x(), world.bounds.min.y()};
+  s.width = static_cast<int>(std::ceil((world.bounds.max.x() - world.bounds.min.x()) / s.resolution_m));
+  s.height = static_cast<int>(std::ceil((world.bounds.max.y() - world.bounds.min.y()) / s.resolution_m));
+  s.cells.assign(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height), report::cell::kUnknown);
+  for (int iy = 0; iy < s.height; ++iy)
+    for (int ix = 0; ix < s.width; ++ix) {
+      const Vec3 p(s.origin.x + (ix + 0.5) * s.resolution_m, s.origin.y + (iy + 0.5) * s.resolution_m, world.start.z());
+      const sim::Cell c = gt.cellOf(p);
+      std::uint8_t v = report::cell::kUnknown;
+      if (gt.occupied(c))
+        v = report::cell::kOccupied;
+      else if (gt.inGrid(c) && tracker.observed().test(gt.index(c)))
+        v = report::cell::kObserved;
+      s.cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(ix)] = v;
+    }
+  map.raster = std::move(s);
+  for (const Vec3& p : rec.flown) map.trajectory.push_back(xy(p));
+  for (const Vec3& p : explorer.targets()) map.waypoints.push_back(xy(p));
+  map.start = xy(world.start);
+  if (rec.first_collision) map.collisions.push_back(xy(*rec.first_collision));
+  return report::drawTopDownMap(map, dir + "/map.png");
+}
+
+}  // namespace omnitopo::bench
