@@ -27,7 +27,30 @@ Status DescriptorConfig::validate() const {
   if (min_support < 1 || min_support > kMaxSupport)
     return Error{"must be in [1, " + std::to_string(kMaxSupport) + "], got " + std::to_string(min_support),
                  "descriptor.min_support"};
+  if (!std::isfinite(support_abs) || support_abs < 0.0)
+    return Error{"must be finite and ≥ 0, got " + std::to_string(support_abs), "descriptor.support_abs"};
+  if (!std::isfinite(support_rel) || support_rel < 0.0)
+    return Error{"must be finite and ≥ 0, got " + std::to_string(support_rel), "descriptor.support_rel"};
   return Ok{};
+}
+
+float supportedRange(std::span<const double> nearest_sq, const DescriptorConfig& cfg) {
+  const auto k = static_cast<std::size_t>(cfg.min_support);
+  const auto d_max_f = static_cast<float>(cfg.d_max);
+  if (nearest_sq.size() < k || nearest_sq[k - 1] == std::numeric_limits<double>::infinity()) return d_max_f;
+  if (k == 1) return static_cast<float>(std::sqrt(nearest_sq[0]));
+  for (std::size_t i = 0; i + k <= nearest_sq.size(); ++i) {
+    const double last = nearest_sq[i + k - 1];
+    if (last == std::numeric_limits<double>::infinity()) break;
+    const double first = std::sqrt(nearest_sq[i]);
+    if (std::sqrt(last) - first <= cfg.support_abs + cfg.support_rel * first)
+      return static_cast<float>(std::sqrt(nearest_sq[i + k - 1]));
+  }
+  // No k agreeing ranges: scattered returns only (outliers) unless the sector is full of them, when the k-th
+  // nearest stands, as without the agreement rule.
+  const double deepest = nearest_sq.back();
+  return deepest == std::numeric_limits<double>::infinity() ? d_max_f
+                                                            : static_cast<float>(std::sqrt(nearest_sq[k - 1]));
 }
 
 Result<Descriptor> Descriptor::fromRanges(std::vector<float> ranges, float d_max) {
@@ -81,8 +104,8 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
   const double d_max_sq = cfg.d_max * cfg.d_max;
   const double min_sq = std::max(cfg.min_range, kMinBearingRange) * std::max(cfg.min_range, kMinBearingRange);
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const auto k = static_cast<std::size_t>(cfg.min_support);
-  // The k smallest squared ranges of each sector, ascending (k·n doubles).
+  const auto k = static_cast<std::size_t>(cfg.supportDepth());
+  // The supportDepth() smallest squared ranges of each sector, ascending.
   std::vector<double> smallest(static_cast<std::size_t>(n) * k, kInf);
 
   DescriptorStats st;
@@ -124,8 +147,7 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
   const auto d_max_f = static_cast<float>(cfg.d_max);
   std::vector<float> ranges(static_cast<std::size_t>(n));
   for (std::size_t j = 0; j < ranges.size(); ++j) {
-    const double kth = smallest[j * k + k - 1];
-    ranges[j] = kth == kInf ? d_max_f : static_cast<float>(std::sqrt(kth));
+    ranges[j] = supportedRange(std::span<const double>(smallest.data() + j * k, k), cfg);
   }
 
   DescriptorResult out{DescriptorBuilder::make(std::move(ranges), d_max_f), st};

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/frame.h"
@@ -22,9 +23,16 @@ struct DescriptorConfig {
   double height = 0.6;      ///< h, metres: points with |p_z| < h/2 in C are kept
   double d_max = 5.0;       ///< metres, in [0.01, 10^4]: points with ‖p‖ < d_max are kept; empty sectors hold it
   double min_range = 0.01;  ///< metres: points with horizontal range ≤ this have no usable bearing (DESC-4)
-  /// k: a sector's entry is the k-th smallest range of its points (1 = the paper's minimum). k = 2 ignores a
-  /// lone outlier, which stereo depth produces and which, as a minimum, would put an obstacle at the drone.
+  /// k: a sector's entry is the nearest range that k of its points support (1 = the paper's minimum). k = 2
+  /// ignores a lone outlier, which stereo depth produces and which, as a minimum, would put an obstacle at the
+  /// drone. For k ≥ 2 the supporting points must agree: the k nearest of a run of ranges within
+  /// support_abs + support_rel·r of the first (DESC-3), so two scattered outliers in an empty sector do not count.
   int min_support = 2;
+  double support_abs = 0.1;  ///< metres, ≥ 0: the agreement band's fixed part
+  double support_rel = 0.1;  ///< ≥ 0: its part proportional to the range (stereo error grows with range)
+
+  /// The number of ranges per sector the support rule looks at (2k for k ≥ 2, else 1).
+  int supportDepth() const { return min_support >= 2 ? 2 * min_support : 1; }
 
   /// The number of sectors n = 360/θ; meaningful only when validate() succeeds.
   int sectorCount() const;
@@ -97,6 +105,10 @@ inline Eigen::Vector3d toVirtualFrame(const Eigen::Matrix3d& R_W_B, const Point3
 
 /// The descriptor of one frame (paper eq. 1). R_W_B is the body's attitude; points are in the body frame.
 /// Error only for an invalid config or a non-orthonormal R_W_B; bad points are counted in stats.
+/// DESC-3's rule on one sector: its entry from the supportDepth() smallest squared horizontal ranges of its points,
+/// ascending, +inf where the sector has fewer points.
+float supportedRange(std::span<const double> nearest_sq, const DescriptorConfig& cfg);
+
 Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, const Eigen::Matrix3d& R_W_B,
                                         const DescriptorConfig& cfg);
 

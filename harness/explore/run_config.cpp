@@ -150,7 +150,9 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
       {"descriptor", [&](Section& s) {
          double d_max = g.descriptor.d_max;
          s.field("sector_deg", g.descriptor.sector_deg).field("height", g.descriptor.height)
-             .field("min_range", g.descriptor.min_range).field("d_max", d_max);
+             .field("min_range", g.descriptor.min_range).field("d_max", d_max)
+             .field("min_support", g.descriptor.min_support).field("support_abs", g.descriptor.support_abs)
+             .field("support_rel", g.descriptor.support_rel);
          d_max_given = d_max != g.descriptor.d_max;
          g.descriptor.d_max = d_max;
        }},

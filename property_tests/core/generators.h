@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include <rapidcheck.h>
@@ -19,9 +20,11 @@ inline rc::Gen<double> genSectorDeg() {
 
 inline rc::Gen<DescriptorConfig> genDescriptorConfig() {
   return rc::gen::apply(
-      [](double deg, double h, double dmax, double minr, int support) {
+      [](double deg, double h, double dmax, double minr, int support, std::pair<double, double> band) {
         DescriptorConfig c;
         c.min_support = support;
+        c.support_abs = band.first;
+        c.support_rel = band.second;
         c.sector_deg = deg;
         c.height = h;
         c.d_max = dmax;
@@ -29,7 +32,8 @@ inline rc::Gen<DescriptorConfig> genDescriptorConfig() {
         return c;
       },
       genSectorDeg(), rc::gen::element(0.3, 0.6, 1.0, 2.0), rc::gen::element(1.0, 3.0, 4.9, 5.0, 7.5),
-      rc::gen::element(0.0, 0.01, 0.2), rc::gen::element(1, 2, 3, 8));
+      rc::gen::element(0.0, 0.01, 0.2), rc::gen::element(1, 2, 3, 8),
+      rc::gen::element(std::pair{0.1, 0.1}, std::pair{0.0, 0.0}, std::pair{0.5, 0.0}, std::pair{0.02, 0.3}));
 }
 
 /// A point: uniform in a box, on a sector border, on the height or range limit, non-finite, or at the origin.

@@ -12,6 +12,22 @@
 
 namespace omnitopo::testing {
 
+// DESC-3 read from the whole sorted list of a sector's squared ranges: the k-th of the first run of k agreeing
+// ranges among the 2k nearest (k ≥ 2); the k-th nearest when the 2k nearest exist but none agree; d_max otherwise.
+inline float supportedReference(const std::vector<double>& sorted_sq, const DescriptorConfig& cfg) {
+  const auto k = static_cast<std::size_t>(cfg.min_support);
+  const auto d_max = static_cast<float>(cfg.d_max);
+  if (sorted_sq.size() < k) return d_max;
+  if (k == 1) return static_cast<float>(std::sqrt(sorted_sq[0]));
+  const std::size_t depth = 2 * k;
+  for (std::size_t i = 0; i + k <= std::min(depth, sorted_sq.size()); ++i) {
+    const double first = std::sqrt(sorted_sq[i]);
+    if (std::sqrt(sorted_sq[i + k - 1]) - first <= cfg.support_abs + cfg.support_rel * first)
+      return static_cast<float>(std::sqrt(sorted_sq[i + k - 1]));
+  }
+  return sorted_sq.size() >= depth ? static_cast<float>(std::sqrt(sorted_sq[k - 1])) : d_max;
+}
+
 inline std::vector<float> naiveRanges(const std::vector<Point3f>& points_B, const Eigen::Matrix3d& R_W_B,
                                       const DescriptorConfig& cfg) {
   const int n = cfg.sectorCount();
@@ -34,9 +50,7 @@ inline std::vector<float> naiveRanges(const std::vector<Point3f>& points_B, cons
       if (s == j) found.push_back(r2);
     }
     std::sort(found.begin(), found.end());
-    const auto k = static_cast<std::size_t>(cfg.min_support);
-    out[static_cast<std::size_t>(j)] =
-        found.size() < k ? static_cast<float>(cfg.d_max) : static_cast<float>(std::sqrt(found[k - 1]));
+    out[static_cast<std::size_t>(j)] = supportedReference(found, cfg);
   }
   return out;
 }

@@ -149,6 +149,26 @@ TEST(Descriptor, aLoneOutlierDoesNotBecomeTheSectorsDepth) {
   EXPECT_EQ(cfg.validate().error().where, "descriptor.min_support");
 }
 
+// spec: DESC-3
+TEST(Descriptor, scatteredReturnsNeedAgreementToCount) {
+  DescriptorConfig cfg;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  // Two outliers in an empty sector, 1.3 m apart: no agreement, the sector stays empty.
+  std::vector<Point3f> pts{{0.25f, 0.001f, 0}, {1.55f, 0.01f, 0}};
+  EXPECT_EQ(makeDescriptor(pts, I, cfg).value().descriptor[0], 5.0f);
+  // Two returns that agree (0.05 m apart) are an obstacle.
+  pts = {{0.25f, 0.001f, 0}, {0.30f, 0.002f, 0}};
+  EXPECT_NEAR(makeDescriptor(pts, I, cfg).value().descriptor[0], 0.30f, 1e-5);
+  // An outlier in front of a wall does not hide the wall, nor become it.
+  pts = {{0.4f, 0.001f, 0}, {3.0f, 0.01f, 0}, {3.05f, 0.02f, 0}, {3.1f, 0.03f, 0}};
+  EXPECT_NEAR(makeDescriptor(pts, I, cfg).value().descriptor[0], 3.05f, 1e-3);
+  cfg.support_abs = -1.0;
+  EXPECT_EQ(cfg.validate().error().where, "descriptor.support_abs");
+  cfg.support_abs = 0.1;
+  cfg.support_rel = NAN;
+  EXPECT_EQ(cfg.validate().error().where, "descriptor.support_rel");
+}
+
 // spec: DESC-7
 TEST(Descriptor, badConfigNamesTheField) {
   auto fieldOf = [](DescriptorConfig c) { return c.validate().error().where; };
