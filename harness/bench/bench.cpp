@@ -20,8 +20,8 @@ namespace omnitopo::bench {
 std::vector<Scenario> benchScenarios(bool quick, const std::string& shared_dir) {
   std::vector<Scenario> out;
   if (quick) {
-    out.push_back({"corridor", WorldSpec{"corridor", 0.0}, {1}, 40.0, 0.0});
-    out.push_back({"tunnel_30m", WorldSpec{"tunnel", 30.0}, {1}, 40.0, 30.0});
+    out.push_back({"corridor", WorldSpec{"corridor", 0.0}, {1}, 60.0, 0.0});
+    out.push_back({"tunnel_30m", WorldSpec{"tunnel", 30.0}, {1}, 90.0, 30.0});
     return out;
   }
   out.push_back({"tunnel", WorldSpec{"tunnel", 0.0}, {1, 2, 3}, 1800.0, 120.0});
@@ -83,7 +83,14 @@ std::string utcDate() {
       auto r = buildSimulatorOnly(job.run);
       return r.ok() ? "" : r.error().describe();
     }
-    auto r = runMethod(job.run);
+    double next = 300.0;  // a line per 300 s of sim time, so that long runs show they are alive
+    auto progress = [&](double t, double coverage) {
+      if (t < next) return;
+      next += 300.0;
+      std::fprintf(stderr, "    %s %s s%llu: sim %.0f s, coverage %.1f%%\n", job.scenario.c_str(),
+                   job.run.method.c_str(), static_cast<unsigned long long>(job.run.seed), t, 100.0 * coverage);
+    };
+    auto r = runMethod(job.run, progress);
     return r.ok() ? "" : r.error().describe();
   }();
   if (!error.empty()) std::ofstream(job.run.out_dir + "/error.txt") << error << "\n";
@@ -137,7 +144,8 @@ Status runBench(const BenchOptions& o) {
     MethodRun base;
     base.world = sc.world;
     base.config = o.config;
-    base.config.sim.max_sim_time_s = sc.max_sim_time_s;
+    base.config.sim.max_sim_time_s =
+        o.max_sim_time_s > 0.0 ? std::min(o.max_sim_time_s, sc.max_sim_time_s) : sc.max_sim_time_s;
     base.seed = sc.seeds.front();
     base.method = "none";
     base.out_dir = o.out_dir + "/runs/" + sc.name + "_simulator";
@@ -202,7 +210,11 @@ Status runBench(const BenchOptions& o) {
     for (RunOutcome& r : outcomes)
       if (!j.simulator_only && r.scenario == j.scenario && r.method == j.run.method && r.seed == j.run.seed)
         ordered.push_back(std::move(r));
-  const nlohmann::json header = {{"machine", machine()}, {"date", utcDate()}, {"quick", o.quick}, {"jobs", o.jobs}};
+  const nlohmann::json header = {{"machine", machine()},
+                                 {"date", utcDate()},
+                                 {"quick", o.quick},
+                                 {"jobs", o.jobs},
+                                 {"max_sim_time_s", o.max_sim_time_s}};
   nlohmann::json tables = benchTables(ordered, sim_rss);
   auto plots = benchPlots(ordered, o.out_dir);
   if (!plots.ok()) return plots.error();

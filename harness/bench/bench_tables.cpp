@@ -197,7 +197,12 @@ std::string fmt(const nlohmann::json& v, const char* f = "%.3f") {
 std::string benchMarkdown(const nlohmann::json& t, const nlohmann::json& header) {
   std::string md = "# omnitopo bench" + std::string(header.value("quick", false) ? " (quick)" : "") + "\n\n";
   md += "Machine: " + header.value("machine", std::string("?")) + "; date " + header.value("date", std::string("?")) +
-        "; runs one at a time, each in its own forked process.\n\n";
+        "; " + std::to_string(header.value("jobs", 1)) + " run(s) at a time, each in its own forked process" +
+        (header.value("max_sim_time_s", 0.0) > 0.0
+             ? "; every run capped at " + std::to_string(static_cast<int>(header.value("max_sim_time_s", 0.0))) +
+                   " s of sim time"
+             : "") +
+        ".\n\n";
   md += "## Table I: map memory (MB, from the structures' capacities) and peak RSS\n\n";
   md +=
       "topo: graph + local structures (descriptor, trajectory); dense: occupancy grid + frontier + flight slice, "

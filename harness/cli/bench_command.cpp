@@ -20,6 +20,8 @@ void registerBenchCommand(CLI::App& app) {
   b->add_option("--jobs", opts->jobs, "runs at a time (1 keeps the timings free of contention)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  b->add_option("--max-sim-time", opts->max_sim_time_s, "cap every run at this many simulated seconds")
+      ->check(CLI::PositiveNumber);
   b->callback([opts] {
     if (Status s = bench::runBench(*opts); !s) {
       std::fprintf(stderr, "omnitopo bench: %s\n", s.error().describe().c_str());

@@ -1,5 +1,6 @@
 #include "harness/dense/dense_explorer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -20,6 +21,7 @@ Status DenseConfig::validate() const {
   if (!(std::isfinite(blocked_lookahead_s) && blocked_lookahead_s >= 0.0))
     return Error{"must be >= 0", "dense.blocked_lookahead_s"};
   if (atsp_node_limit < 1) return Error{"must be at least 1", "dense.atsp_node_limit"};
+  if (atsp_max_viewpoints < 1) return Error{"must be at least 1", "dense.atsp_max_viewpoints"};
   return Ok{};
 }
 
@@ -130,6 +132,9 @@ void DenseExplorer::plan(const Vec3& position, double t, Step& out) {
     }
   }
   if (reachable.empty()) return finishTiming(clock_());
+  std::sort(reachable.begin(), reachable.end(),
+            [&](std::size_t a, std::size_t b) { return from_start.metres[a] < from_start.metres[b]; });
+  if (reachable.size() > cfg_.atsp_max_viewpoints) reachable.resize(cfg_.atsp_max_viewpoints);
 
   // Open ATSP from the vehicle over the reachable viewpoints; costs are grid path lengths in millimetres.
   std::size_t chosen = reachable.front();

@@ -25,11 +25,14 @@ struct DenseConfig {
   ClusterConfig cluster;
   ViewpointConfig viewpoint;
   double safety_margin = 0.1;        ///< metres added to the vehicle radius for where it may fly
-  double covered_fraction = 0.5;     ///< re-plan when fewer than this fraction of the target's cells are frontier
+  double covered_fraction = 0.25;    ///< re-plan when fewer than this fraction of the target's cells are frontier
   int blocked_confirmations = 2;     ///< consecutive frames with the path ahead blocked before it brakes and re-plans
   double blocked_lookahead_s = 2.0;  ///< how much of the trajectory ahead is checked, seconds
   std::uint64_t atsp_node_limit = 1'000;  ///< as the topological planner's
-  std::uint64_t seed = 1;                 ///< ATSP local search
+  /// The tour covers at most this many viewpoints, the nearest by path length (bounds the cost matrix in large
+  /// maps; it can only make the baseline faster than a tour over all).
+  std::size_t atsp_max_viewpoints = 30;
+  std::uint64_t seed = 1;  ///< ATSP local search
   Status validate() const;
 };
 

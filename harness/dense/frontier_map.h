@@ -14,7 +14,7 @@ namespace omnitopo::dense {
 
 /// How frontier cells are grouped.
 struct ClusterConfig {
-  std::size_t min_cells = 20;  ///< smaller clusters are ignored (FUEL: cluster_min)
+  std::size_t min_cells = 40;  ///< smaller clusters are ignored (FUEL: cluster_min 100 at 0.1 m)
   double max_radius_xy = 2.0;  ///< a cluster with a cell farther than this from its centroid is split, metres
   Status validate() const;
 };

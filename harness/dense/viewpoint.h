@@ -14,7 +14,7 @@ namespace omnitopo::dense {
 
 /// Candidate sampling and acceptance.
 struct ViewpointConfig {
-  double r_min = 0.5, r_max = 3.0, r_step = 0.5;  ///< ring radii around the centroid, metres
+  double r_min = 1.0, r_max = 3.0, r_step = 0.5;  ///< ring radii around the centroid, metres (FUEL: 1.5-2.5)
   double angle_step_deg = 20.0;                   ///< candidates per ring: 360 / angle_step_deg
   std::size_t sample_cells = 30;                  ///< cluster cells (evenly spread) a candidate is scored on
   double min_visible_fraction = 0.2;              ///< of those, it must see at least this fraction
