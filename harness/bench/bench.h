@@ -30,8 +30,9 @@ std::vector<Scenario> benchScenarios(bool quick, const std::string& shared_dir);
 struct BenchOptions {
   bool quick = false;
   std::string out_dir = "out/bench";
-  std::string shared_dir;  ///< the shared folder (worlds)
-  int jobs = 1;            ///< children at a time; 1 keeps timings free of contention
+  std::string shared_dir;       ///< the shared folder (worlds)
+  int jobs = 1;                 ///< children at a time; 1 keeps timings free of contention
+  double max_sim_time_s = 0.0;  ///< > 0: caps every scenario's sim time (a shorter full run)
   explore::RunConfig config = explore::defaultRunConfig();
 };
 
