@@ -42,6 +42,11 @@ Status LocalGridConfig::validate() const {
     return Error{"must be finite and at least 4 cells", "local_grid.size_z"};
   if (!(std::isfinite(vehicle_radius) && vehicle_radius >= 0.0))
     return Error{"must be finite and ≥ 0", "local_grid.vehicle_radius"};
+  if (!(std::isfinite(bound_range_m) && bound_range_m >= vehicle_radius + resolution))
+    return Error{"must be finite and ≥ vehicle_radius + resolution", "local_grid.bound_range_m"};
+  if (min_support < 1) return Error{"must be at least 1", "local_grid.min_support"};
+  if (!(std::isfinite(near_support_m2) && near_support_m2 >= 0.0))
+    return Error{"must be finite and ≥ 0", "local_grid.near_support_m2"};
   if (size_xy / resolution > 2000.0 || size_z / resolution > 2000.0)
     return Error{"more than 2000 cells on a side", "local_grid.resolution"};
   return Ok{};
@@ -52,8 +57,10 @@ LocalGrid::LocalGrid(const LocalGridConfig& cfg)
       cap_xy_(static_cast<int>(std::ceil(cfg.size_xy / cfg.resolution - 1e-9))),
       cap_z_(static_cast<int>(std::ceil(cfg.size_z / cfg.resolution - 1e-9))) {
   const std::size_t cells = static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_;
+  count_.assign(cells, 0);
   occupied_.assign(cells, 0);
   dist2_.assign(cells, static_cast<float>(kInf));
+  blocks_.assign(static_cast<std::size_t>(blocksXY()) * blocksXY() * ((cap_z_ + kBlock - 1) / kBlock), 0);
   const std::size_t line = static_cast<std::size_t>(std::max(cap_xy_, cap_z_)) + 1;
   line_f_.assign(2 * line, 0.0);
   line_z_.assign(line + 1, 0.0);
@@ -66,7 +73,7 @@ Result<LocalGrid> LocalGrid::create(const LocalGridConfig& cfg) {
 }
 
 std::size_t LocalGrid::bytes() const {
-  return occupied_.capacity() + dist2_.capacity() * sizeof(float) +
+  return count_.capacity() + occupied_.capacity() + blocks_.capacity() + dist2_.capacity() * sizeof(float) +
          (line_f_.capacity() + line_z_.capacity()) * sizeof(double) + line_v_.capacity() * sizeof(int);
 }
 
@@ -96,7 +103,9 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   const double margin = cfg_.vehicle_radius + r;
   window_ = Eigen::AlignedBox3d(lo + Vec3::Constant(margin), hi - Vec3::Constant(margin));
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
+  std::fill(count_.begin(), count_.begin() + cells, 0);
   std::fill(occupied_.begin(), occupied_.begin() + cells, 0);
+  std::fill(blocks_.begin(), blocks_.end(), 0);
   stats_ = LocalGridStats{};
   const Eigen::Matrix3d R = frame.T_W_B.linear();
   for (const Point3f& p_B : frame.points_B) {
@@ -111,11 +120,32 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
       continue;
     }
     ++stats_.points_used;
-    unsigned char& cell = occupied_[index(static_cast<int>(f.x()), static_cast<int>(f.y()), static_cast<int>(f.z()))];
-    stats_.occupied_cells += cell == 0 ? 1 : 0;
-    cell = 1;
+    unsigned char& n = count_[index(static_cast<int>(f.x()), static_cast<int>(f.y()), static_cast<int>(f.z()))];
+    n = n == 255 ? n : static_cast<unsigned char>(n + 1);
   }
-  computeDistanceField();
+  // A cell is an obstacle when its 3 x 3 x 3 neighbourhood holds min_support points: a lone outlier is not.
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        if (count_[index(i, j, k)] == 0) continue;
+        int support = 0;
+        for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
+          for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj)
+            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di)
+              support += count_[index(di, dj, dk)];
+        // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as
+        // 1/r²): the support needed grows the same way.
+        const double r2 = std::max((centre(i, j, k) - c).squaredNorm(), 1e-6);
+        const double needed = std::max<double>(cfg_.min_support, std::ceil(cfg_.near_support_m2 / r2));
+        if (support < needed) {
+          ++stats_.cells_unsupported;
+          continue;
+        }
+        occupied_[index(i, j, k)] = 1;
+        blocks_[blockIndex(i / kBlock, j / kBlock, k / kBlock)] = 1;
+        ++stats_.occupied_cells;
+      }
+  field_ready_ = false;
 #ifdef OMNITOPO_CHECKED
   checkInvariants();
 #endif
@@ -123,33 +153,70 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
 }
 
 void LocalGrid::computeDistanceField() {
-  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
-  for (std::size_t n = 0; n < cells; ++n) dist2_[n] = occupied_[n] ? 0.0f : static_cast<float>(kInf);
+  computeDistanceField(Eigen::AlignedBox3d(origin_, origin_ + cfg_.resolution * Vec3(nx_, ny_, nz_)));
+}
+
+void LocalGrid::computeDistanceField(const Eigen::AlignedBox3d& region_W) {
+  OMNITOPO_EXPECTS("LOCAL-2", !region_W.isEmpty() && region_W.min().allFinite() && region_W.max().allFinite());
+  const int n[3] = {nx_, ny_, nz_};
+  for (int d = 0; d < 3; ++d) {
+    lo_[d] = std::clamp(static_cast<int>(std::floor((region_W.min()[d] - origin_[d]) / cfg_.resolution)), 0, n[d] - 1);
+    hi_[d] = std::clamp(static_cast<int>(std::ceil((region_W.max()[d] - origin_[d]) / cfg_.resolution)) - 1, lo_[d],
+                        n[d] - 1);
+  }
+  field_ready_ = true;
+  // x: along each line the distance to the nearest occupied cell of that line, in two sweeps.
+  for (int k = lo_[2]; k <= hi_[2]; ++k)
+    for (int j = lo_[1]; j <= hi_[1]; ++j) {
+      float* line = &dist2_[index(0, j, k)];
+      const unsigned char* occ = &occupied_[index(0, j, k)];
+      double d = kInf;
+      for (int i = lo_[0]; i <= hi_[0]; ++i) {
+        d = occ[i] ? 0.0 : d + 1.0;
+        line[i] = static_cast<float>(d);
+      }
+      d = kInf;
+      for (int i = hi_[0]; i >= lo_[0]; --i) {
+        d = occ[i] ? 0.0 : d + 1.0;
+        const double best = std::min<double>(line[i], d);
+        line[i] = static_cast<float>(best >= 0.5 * kInf ? kInf : best * best);
+      }
+    }
   double* f = line_f_.data();
   double* out = f + line_f_.size() / 2;
-  // One pass per axis; each reads the previous pass's squared distances along its lines.
-  auto pass = [&](int n, int lines_a, int lines_b, auto at) {
-    for (int b = 0; b < lines_b; ++b)
-      for (int a = 0; a < lines_a; ++a) {
-        for (int q = 0; q < n; ++q) f[q] = dist2_[at(q, a, b)];
-        transform1d(f, n, line_z_.data(), line_v_.data(), out);
-        for (int q = 0; q < n; ++q) dist2_[at(q, a, b)] = static_cast<float>(std::min(out[q], kInf));
+  // y, then z: the lower envelope over the previous pass's squared distances; lines with nothing stay empty.
+  auto pass = [&](int axis, int axis_a, int axis_b, auto at) {
+    const int len = hi_[axis] - lo_[axis] + 1;
+    for (int b = lo_[axis_b]; b <= hi_[axis_b]; ++b)
+      for (int a = lo_[axis_a]; a <= hi_[axis_a]; ++a) {
+        bool any = false;
+        for (int q = 0; q < len; ++q) {
+          f[q] = dist2_[at(lo_[axis] + q, a, b)];
+          any |= f[q] < 0.5 * kInf;
+        }
+        if (!any) continue;
+        transform1d(f, len, line_z_.data(), line_v_.data(), out);
+        for (int q = 0; q < len; ++q) dist2_[at(lo_[axis] + q, a, b)] = static_cast<float>(std::min(out[q], kInf));
       }
   };
-  pass(nx_, ny_, nz_, [&](int q, int a, int b) { return index(q, a, b); });
-  pass(ny_, nx_, nz_, [&](int q, int a, int b) { return index(a, q, b); });
-  pass(nz_, nx_, ny_, [&](int q, int a, int b) { return index(a, b, q); });
+  pass(1, 0, 2, [&](int q, int a, int b) { return index(a, q, b); });
+  pass(2, 0, 1, [&](int q, int a, int b) { return index(a, b, q); });
+#ifdef OMNITOPO_CHECKED
+  checkInvariants();
+#endif
 }
 
 double LocalGrid::dist2At(int i, int j, int k) const {
-  return dist2_[index(std::clamp(i, 0, nx_ - 1), std::clamp(j, 0, ny_ - 1), std::clamp(k, 0, nz_ - 1))];
+  return dist2_[index(std::clamp(i, lo_[0], hi_[0]), std::clamp(j, lo_[1], hi_[1]), std::clamp(k, lo_[2], hi_[2]))];
 }
 
 double LocalGrid::clearance(const Vec3& p_W, Vec3* grad_W) const {
+  OMNITOPO_EXPECTS("LOCAL-2", field_ready_);
   const double r = cfg_.resolution;
   const double big = (window_.max() - window_.min()).norm() + 1.0;
-  const Eigen::AlignedBox3d grid(origin_, origin_ + r * Vec3(nx_, ny_, nz_));
-  const Vec3 q = p_W.cwiseMax(grid.min()).cwiseMin(grid.max());
+  const Eigen::AlignedBox3d field(origin_ + r * Vec3(lo_[0], lo_[1], lo_[2]),
+                                  origin_ + r * Vec3(hi_[0] + 1, hi_[1] + 1, hi_[2] + 1));
+  const Vec3 q = p_W.cwiseMax(field.min()).cwiseMin(field.max());
   const Vec3 g = (q - origin_) / r - Vec3::Constant(0.5);
   const Eigen::Vector3d g0 = g.array().floor();
   const Vec3 t = g - g0;
@@ -180,22 +247,26 @@ double LocalGrid::clearance(const Vec3& p_W, Vec3* grad_W) const {
 
 double LocalGrid::clearanceBound(const Vec3& p_W) const {
   if (!inside(p_W)) return -window_.exteriorDistance(p_W) - 1e-9;
-  const double r = cfg_.resolution;
-  const double big = (window_.max() - window_.min()).norm() + 1.0;
+  const double r = cfg_.resolution, range = cfg_.bound_range_m;
+  // Occupied centres within `range`, found through the 4x4x4 blocks that hold any.
   const Vec3 g = (p_W - origin_) / r - Vec3::Constant(0.5);
-  const int i = static_cast<int>(std::floor(g.x())), j = static_cast<int>(std::floor(g.y())),
-            k = static_cast<int>(std::floor(g.z()));
-  double best = -std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
-      for (int e = 0; e < 2; ++e) {
-        const int ci = std::clamp(i + a, 0, nx_ - 1), cj = std::clamp(j + b, 0, ny_ - 1),
-                  ck = std::clamp(k + e, 0, nz_ - 1);
-        const double d2 = dist2_[index(ci, cj, ck)];
-        const double d = d2 >= 0.5 * kInf ? big : std::sqrt(d2) * r;
-        best = std::max(best, d - (p_W - centre(ci, cj, ck)).norm());
+  const int n[3] = {nx_, ny_, nz_};
+  int lo[3], hi[3];
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::max(0, static_cast<int>(std::ceil(g[d] - range / r)));
+    hi[d] = std::min(n[d] - 1, static_cast<int>(std::floor(g[d] + range / r)));
+  }
+  double best2 = range * range;
+  for (int kb = lo[2] / kBlock; kb <= hi[2] / kBlock; ++kb)
+    for (int jb = lo[1] / kBlock; jb <= hi[1] / kBlock; ++jb)
+      for (int ib = lo[0] / kBlock; ib <= hi[0] / kBlock; ++ib) {
+        if (!blocks_[blockIndex(ib, jb, kb)]) continue;
+        for (int k = std::max(lo[2], kb * kBlock); k <= std::min(hi[2], kb * kBlock + kBlock - 1); ++k)
+          for (int j = std::max(lo[1], jb * kBlock); j <= std::min(hi[1], jb * kBlock + kBlock - 1); ++j)
+            for (int i = std::max(lo[0], ib * kBlock); i <= std::min(hi[0], ib * kBlock + kBlock - 1); ++i)
+              if (occupied_[index(i, j, k)]) best2 = std::min(best2, (centre(i, j, k) - p_W).squaredNorm());
       }
-  return best - 0.5 * std::sqrt(3.0) * r;
+  return std::sqrt(best2) - 0.5 * std::sqrt(3.0) * r;
 }
 
 bool LocalGrid::free(const Vec3& p_W, double margin) const {
@@ -216,11 +287,14 @@ void LocalGrid::checkInvariants() const {
   OMNITOPO_INVARIANT("LOCAL-1", nx_ >= 1 && ny_ >= 1 && nz_ >= 1 && nx_ <= cap_xy_ && ny_ <= cap_xy_ && nz_ <= cap_z_);
   OMNITOPO_INVARIANT("LOCAL-1", occupied_.size() == static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_);
   std::size_t occupied = 0;
-  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
-  for (std::size_t n = 0; n < cells; ++n) {
-    occupied += occupied_[n];
-    OMNITOPO_INVARIANT("LOCAL-2", (occupied_[n] != 0) == (dist2_[n] == 0.0f));
-  }
+  for (int k = 0; k < nz_; ++k)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const std::size_t n = index(i, j, k);
+        occupied += occupied_[n];
+        const bool in_field = i >= lo_[0] && i <= hi_[0] && j >= lo_[1] && j <= hi_[1] && k >= lo_[2] && k <= hi_[2];
+        OMNITOPO_INVARIANT("LOCAL-2", !field_ready_ || !in_field || (occupied_[n] != 0) == (dist2_[n] == 0.0f));
+      }
   OMNITOPO_INVARIANT("LOCAL-1", occupied == stats_.occupied_cells);
 }
 

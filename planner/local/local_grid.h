@@ -4,9 +4,12 @@
 // occupied cells for the optimiser's clearance and the certificate's bound. Memory is allocated once for the
 // configured window and reused frame to frame.
 //
-// What counts as an obstacle: only observed points (the paper's rule). Space the sensor did not see (beyond
-// its range, below its elevation band, behind a surface) is free inside the window; space outside the window
-// is not known at all, so nothing may leave it (queries outside return a negative clearance).
+// What counts as an obstacle: only observed points (the paper's rule), and only where enough points fall in a
+// cell's 3x3x3 neighbourhood (min_support, and near_support_m2 / r² at range r: a surface near the body gives
+// hundreds of points per cell, uniformly random outliers a few), so that stereo outliers do not put an obstacle
+// at the vehicle. Space
+// the sensor did not see (beyond its range, below its elevation band, behind a surface) is free inside the window;
+// space outside the window is not known at all, so nothing may leave it (queries outside return a negative clearance).
 
 #include <cstddef>
 #include <optional>
@@ -26,6 +29,9 @@ struct LocalGridConfig {
   double size_z = 3.0;           ///< window height, metres
   double resolution = 0.1;       ///< cell side, metres
   double vehicle_radius = 0.15;  ///< metres; free space is at least this far from every occupied cell
+  double bound_range_m = 0.5;    ///< clearanceBound is exact up to this distance (less half a cell diagonal)
+  int min_support = 2;           ///< points a cell's 3x3x3 neighbourhood needs to be an obstacle (1: every point)
+  double near_support_m2 = 1.0;  ///< and at range r from the body at least near_support_m2 / r² of them (0: off)
   /// Names the bad field.
   Status validate() const;
 };
@@ -35,6 +41,7 @@ struct LocalGridStats {
   std::size_t points_used = 0;        ///< points that fell inside the window
   std::size_t points_outside = 0;     ///< finite points outside the window (ignored)
   std::size_t points_non_finite = 0;  ///< NaN or Inf points (ignored)
+  std::size_t cells_unsupported = 0;  ///< cells with points but too few around them (outliers; not obstacles)
   std::size_t occupied_cells = 0;
 };
 
@@ -51,12 +58,21 @@ class LocalGrid : public trajopt::ClearanceField {
   /// The window of the last build (world frame, metres).
   const Eigen::AlignedBox3d& window() const { return window_; }
   bool inside(const Vec3& p_W) const { return window_.contains(p_W); }
-  /// Distance from p_W to the nearest occupied cell's centre, linearly interpolated between cell centres, less
+  /// The distance field the optimiser's clearance() reads (exact transform over the whole grid); build() does
+  /// not compute it, so that a frame that needs no optimisation does not pay for it.
+  void computeDistanceField();
+  /// The same over the cells that meet region_W only (obstacles outside it are not seen, so distances are exact
+  /// up to the distance from the region's faces); clearance() outside the region falls with the distance to it.
+  void computeDistanceField(const Eigen::AlignedBox3d& region_W);
+  bool hasDistanceField() const { return field_ready_; }
+  /// Precondition: hasDistanceField(). Distance from p_W to the nearest occupied cell's centre, linearly
+  /// interpolated between cell centres, less
   /// half a cell diagonal (the point may lie anywhere in its cell); outside the window it falls with the
   /// distance to the window. A large value (the window's diagonal) when nothing is occupied.
   double clearance(const Vec3& p_W, Vec3* grad_W) const override;
-  /// A lower bound on the distance from p_W to any point of an occupied cell (exact Lipschitz bound from the
-  /// eight surrounding cell centres); negative outside the window.
+  /// A lower bound on the distance from p_W to any point of an occupied cell: the distance to the nearest
+  /// occupied centre less half a cell diagonal, exact up to bound_range_m (reported as bound_range_m beyond);
+  /// negative outside the window. Reads the occupancy only, not the distance field.
   double clearanceBound(const Vec3& p_W) const;
   /// Inside the window and clearanceBound(p_W) ≥ vehicle_radius + margin.
   bool free(const Vec3& p_W, double margin = 0.0) const;
@@ -72,9 +88,13 @@ class LocalGrid : public trajopt::ClearanceField {
 
  private:
   explicit LocalGrid(const LocalGridConfig& cfg);
+  static constexpr int kBlock = 4;  // side of the blocks that say whether any of their cells is occupied
+  int blocksXY() const { return (cap_xy_ + kBlock - 1) / kBlock; }
+  std::size_t blockIndex(int i, int j, int k) const {
+    return (static_cast<std::size_t>(k) * blocksXY() + j) * blocksXY() + i;
+  }
   std::size_t index(int i, int j, int k) const { return (static_cast<std::size_t>(k) * ny_ + j) * nx_ + i; }
   Vec3 centre(int i, int j, int k) const;
-  void computeDistanceField();
   // Squared distance in cells at a cell clamped into the grid.
   double dist2At(int i, int j, int k) const;
 
@@ -83,9 +103,13 @@ class LocalGrid : public trajopt::ClearanceField {
   int nx_ = 0, ny_ = 0, nz_ = 0;  // cells in use
   Vec3 origin_ = Vec3::Zero();    // corner of cell (0, 0, 0)
   Eigen::AlignedBox3d window_;
+  std::vector<unsigned char> count_;  // points per cell (saturating)
   std::vector<unsigned char> occupied_;
-  std::vector<float> dist2_;             // squared distance to the nearest occupied centre, cells²
-  std::vector<double> line_f_, line_z_;  // 1-D transform scratch
+  std::vector<unsigned char> blocks_;  // per 4x4x4 block: any cell occupied
+  bool field_ready_ = false;
+  int lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};  // cells of the distance field, inclusive
+  std::vector<float> dist2_;                   // squared distance to the nearest occupied centre, cells²
+  std::vector<double> line_f_, line_z_;        // 1-D transform scratch
   std::vector<int> line_v_;
   LocalGridStats stats_;
 };

@@ -30,6 +30,8 @@ Status LocalPlannerConfig::validate() const {
   if (!(std::isfinite(clearance_safe_m) && clearance_safe_m >= clearance_hard_m))
     return Error{"must be finite and ≥ clearance_hard_m", "local_planner.clearance_safe_m"};
   if (attempts < 1) return Error{"must be at least 1", "local_planner.attempts"};
+  if (!(std::isfinite(field_margin_m) && field_margin_m >= clearance_safe_m))
+    return Error{"must be finite and ≥ clearance_safe_m", "local_planner.field_margin_m"};
   if (!fraction(follower_speed_fraction)) return Error{"must be in (0, 1]", "local_planner.follower_speed_fraction"};
   if (!(positive(sample_dt) && sample_dt <= 0.01)) return Error{"must be in (0, 0.01] s", "local_planner.sample_dt"};
   if (!(std::isfinite(keep_min_remaining_s) && keep_min_remaining_s >= 0.0))
@@ -166,6 +168,14 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
   out.front_path = front.value().points;
   out.stats.used_rrt = front.value().used_rrt;
   const bool rest = is_final_target && front.value().reaches_guide_end;
+  const double t_field = clock_();
+  // The field where the optimiser can go: around the front-end path, with room for the soft clearance (beyond
+  // it the field may miss obstacles; the certificate reads the occupancy itself, not this field).
+  Eigen::AlignedBox3d region(state.p);
+  for (const Vec3& q : out.front_path) region.extend(q);
+  grid_.computeDistanceField(Eigen::AlignedBox3d(region.min() - Vec3::Constant(cfg_.field_margin_m),
+                                                 region.max() + Vec3::Constant(cfg_.field_margin_m)));
+  out.stats.field_ms = (clock_() - t_field) * 1e3;
   for (int attempt = 0; attempt < cfg_.attempts; ++attempt) {
     const double t_opt = clock_();
     const bool end_at_rest = rest || attempt > 0;  // a braking tail that fails is retried ending at rest

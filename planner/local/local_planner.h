@@ -48,9 +48,10 @@ struct LocalPlannerConfig {
   double a_max = 2.0;                    ///< m/s², certified
   double limit_fraction = 0.9;           ///< the optimiser's control polygon aims at this fraction of the limits
   double cruise_fraction = 0.8;          ///< the reference timing cruises at this fraction of v_max
-  double knot_interval_s = 0.2;          ///< B-spline knot interval the timing aims at, seconds
+  double knot_interval_s = 0.3;          ///< B-spline knot interval the timing aims at, seconds
   double clearance_safe_m = 0.45;        ///< soft clearance target of the optimiser, metres
   double clearance_hard_m = 0.3;         ///< hard clearance at the optimiser's samples, metres
+  double field_margin_m = 0.6;           ///< the distance field covers the front-end path's box grown by this
   int attempts = 3;                      ///< optimisations per call, each with 1.5x more time than the last
   double follower_speed_fraction = 0.5;  ///< speed of the Follower fallback, fraction of v_max
   double sample_dt = 0.01;               ///< certificate sampling, seconds
@@ -79,7 +80,9 @@ struct LocalPlanStats {
   bool used_rrt = false;         ///< the front end needed RRT-Connect
   bool failed = false;           ///< no optimised trajectory passed the certificate
   Fallback fallback = Fallback::None;
-  double grid_ms = 0.0, front_end_ms = 0.0, optimise_ms = 0.0, certify_ms = 0.0, total_ms = 0.0;
+  double grid_ms = 0.0;   ///< LocalGrid::build (occupancy of this frame)
+  double field_ms = 0.0;  ///< the distance field, computed only when the optimiser runs
+  double front_end_ms = 0.0, optimise_ms = 0.0, certify_ms = 0.0, total_ms = 0.0;
 };
 
 /// One call's answer.

@@ -31,6 +31,17 @@ inline void addWallX(std::vector<Vec3>& points_W, double x0, double y0, double y
     for (double z = z0; z <= z1 + 1e-9; z += step) points_W.push_back(Vec3(x0, y, z));
 }
 
+/// Five points within 1 cm of c: an obstacle the grid keeps (a lone point is taken for an outlier).
+inline void addCluster(std::vector<Vec3>& points_W, const Vec3& c) {
+  for (int k = 0; k < 5; ++k) points_W.push_back(c + 0.002 * Vec3(k, -k, k % 2));
+}
+
+/// A dense 0.3 x 0.3 m patch of surface in the plane x = c.x (1 cm spacing): depth right at the vehicle.
+inline void addPatch(std::vector<Vec3>& points_W, const Vec3& c) {
+  for (int j = -15; j <= 15; ++j)
+    for (int k = -15; k <= 15; ++k) points_W.push_back(c + Vec3(0.0, 0.01 * j, 0.01 * k));
+}
+
 /// The frame seen from position p (identity attitude unless yaw given) with the given world points.
 inline Frame frameAt(const Vec3& p, const std::vector<Vec3>& points_W, double yaw = 0.0, double stamp = 0.0) {
   Frame f;

@@ -15,7 +15,10 @@ using namespace omnitopo::planner;
 namespace {
 
 LocalGrid gridWith(const std::vector<Vec3>& pts_W) {
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGridConfig cfg;
+  cfg.min_support = 1;
+  cfg.near_support_m2 = 0.0;  // single points are obstacles here
+  LocalGrid grid = LocalGrid::create(cfg).value();
   EXPECT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts_W)).ok());
   return grid;
 }

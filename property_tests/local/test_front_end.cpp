@@ -80,7 +80,9 @@ TEST(FrontEnd, joinsTheGuideFromTheVehicle) {
 // spec: LOCAL-3
 TEST(FrontEnd, startInsideAnObstacleIsAnError) {
   LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
-  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), {Vec3(0.05, 0, 0)})).ok());
+  std::vector<Vec3> pts;
+  scene::addPatch(pts, Vec3(0.05, 0, 0));
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
   EXPECT_EQ(frontEndPath(grid, Vec3::Zero(), {Vec3(2, 0, 0)}, FrontEndConfig{}).error().where, "front_end.start");
   FrontEndConfig bad;
   bad.rrt.seed = 0;

@@ -18,6 +18,8 @@ LocalGrid makeGrid(double size_xy = 3.0, double size_z = 1.5) {
   LocalGridConfig cfg;
   cfg.size_xy = size_xy;
   cfg.size_z = size_z;
+  cfg.min_support = 1;
+  cfg.near_support_m2 = 0.0;  // every point is an obstacle: the field is then checked against the points themselves
   return LocalGrid::create(cfg).value();
 }
 
@@ -48,6 +50,7 @@ RC_GTEST_PROP(LocalGrid, distanceFieldIsExactAtCellCentres, ()) {
   LocalGrid grid = makeGrid();
   const auto pts = *genPoints(40);
   RC_ASSERT(grid.build(scene::frameAt(Vec3::Zero(), pts, *rc::gen::inRange(0, 628) / 100.0)).ok());
+  grid.computeDistanceField();
   const double r = grid.config().resolution, half_diagonal = 0.5 * std::sqrt(3.0) * r;
   const Vec3 origin = grid.window().min() - Vec3::Constant(grid.config().vehicle_radius + r);
   for (int q = 0; q < 20; ++q) {
@@ -76,11 +79,26 @@ RC_GTEST_PROP(LocalGrid, clearanceBoundNeverExceedsTheDistanceToAnyPoint, ()) {
 }
 
 // spec: LOCAL-2
+RC_GTEST_PROP(LocalGrid, clearanceBoundIsTheNearestOccupiedCentreUpToItsRange, ()) {
+  LocalGrid grid = makeGrid();
+  const auto pts = *genPoints(40);
+  RC_ASSERT(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  const double range = grid.config().bound_range_m, half_diagonal = 0.5 * std::sqrt(3.0) * grid.config().resolution;
+  for (int q = 0; q < 30; ++q) {
+    const Vec3 p = genPositionIn(grid.window());
+    const auto nearest = grid.nearestOccupiedBruteForce(p);
+    const double expected = std::min(range, nearest ? (*nearest - p).norm() : range) - half_diagonal;
+    RC_ASSERT(std::abs(grid.clearanceBound(p) - expected) < 1e-9);
+  }
+}
+
+// spec: LOCAL-2
 RC_GTEST_PROP(LocalGrid, clearanceGradientMatchesFiniteDifferences, ()) {
   LocalGrid grid = makeGrid();
   auto pts = *genPoints(30);
   pts.push_back(Vec3(0.7, 0.1, 0.0));
   RC_ASSERT(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  grid.computeDistanceField();
   const double r = grid.config().resolution;
   const Vec3 origin = grid.window().min() - Vec3::Constant(grid.config().vehicle_radius + r);
   for (int q = 0; q < 20; ++q) {
@@ -111,7 +129,7 @@ RC_GTEST_PROP(LocalGrid, holdsOnlyTheLastFrameInConstantMemory, ()) {
   RC_ASSERT(grid.build(scene::frameAt(moved, {})).ok());
   RC_ASSERT(grid.bytes() == bytes);
   RC_ASSERT(grid.stats().occupied_cells == 0u);
-  RC_ASSERT(grid.clearanceBound(moved) > 1.0);
+  RC_ASSERT(grid.clearanceBound(moved) > 0.4);
   RC_ASSERT(grid.inside(moved));
 }
 
@@ -144,6 +162,25 @@ TEST(LocalGrid, badPointsAreCountedNotUsed) {
 }
 
 // spec: LOCAL-1
+TEST(LocalGrid, aLonePointIsAnOutlierAClusterAnObstacle) {
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  std::vector<Vec3> pts{Vec3(0.3, 0, 0), Vec3(-1, 0.5, 0.2), Vec3(-1.03, 0.52, 0.2)};
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  EXPECT_EQ(grid.stats().cells_unsupported, 1u);
+  EXPECT_TRUE(grid.free(Vec3::Zero()));
+  EXPECT_FALSE(grid.free(Vec3(-1, 0.5, 0.2)));
+  EXPECT_GE(grid.stats().occupied_cells, 1u);
+  // Near the body a handful of points is not enough; a surface is.
+  std::vector<Vec3> near;
+  scene::addCluster(near, Vec3(0.2, 0, 0));
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), near)).ok());
+  EXPECT_EQ(grid.stats().occupied_cells, 0u);
+  scene::addPatch(near, Vec3(0.1, 0, 0));
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), near)).ok());
+  EXPECT_FALSE(grid.free(Vec3::Zero()));
+}
+
+// spec: LOCAL-1
 TEST(LocalGrid, configIsValidated) {
   LocalGridConfig c;
   c.resolution = 0;
@@ -151,6 +188,9 @@ TEST(LocalGrid, configIsValidated) {
   c = LocalGridConfig{};
   c.size_z = 0.2;
   EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.size_z");
+  c = LocalGridConfig{};
+  c.min_support = 0;
+  EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.min_support");
   c = LocalGridConfig{};
   c.vehicle_radius = -1;
   EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.vehicle_radius");

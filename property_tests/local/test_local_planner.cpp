@@ -109,8 +109,9 @@ TEST(LocalPlanner, keepsACertifiedPlanWhileItStaysValid) {
   EXPECT_TRUE(second.stats.fast_path);
   EXPECT_TRUE(second.certificate.ok);
   // An obstacle on the kept trajectory: re-planned, not kept.
-  const Vec3 ahead = first.trajectory.position(1.2);
-  const LocalPlan third = lp.plan(scene::frameAt(s.p, {ahead}, 0.0, t), s, guide, true).value();
+  std::vector<Vec3> ahead;
+  scene::addCluster(ahead, first.trajectory.position(1.2));
+  const LocalPlan third = lp.plan(scene::frameAt(s.p, ahead, 0.0, t), s, guide, true).value();
   EXPECT_FALSE(third.stats.fast_path);
 }
 
@@ -136,7 +137,9 @@ TEST(LocalPlanner, startInsideAnInflatedObstacleStopsAndReportsIt) {
   for (auto backend : {trajopt::Backend::NLopt, trajopt::Backend::Ipopt}) {
     LocalPlanner lp = makePlanner(backend);
     const VehicleState s{2.0, Vec3::Zero(), Vec3(1, 0, 0), Vec3::Zero()};
-    const LocalPlan p = lp.plan(scene::frameAt(Vec3::Zero(), {Vec3(0.05, 0.05, 0)}), s, {Vec3(2, 0, 0)}, true).value();
+    std::vector<Vec3> at_vehicle;
+    scene::addPatch(at_vehicle, Vec3(0.05, 0.05, 0));
+    const LocalPlan p = lp.plan(scene::frameAt(Vec3::Zero(), at_vehicle), s, {Vec3(2, 0, 0)}, true).value();
     EXPECT_TRUE(p.stats.failed);
     EXPECT_EQ(p.stats.fallback, Fallback::Stop);
     EXPECT_FALSE(p.certificate.ok);

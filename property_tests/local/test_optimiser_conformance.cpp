@@ -168,5 +168,35 @@ TEST_P(OptimiserConformance, refusesABadProblem) {
   EXPECT_TRUE(make()->specs().deterministic);
 }
 
+// spec: LOCAL-5
+TEST(SplineCost, gradientsAndJacobianMatchFiniteDifferences) {
+  EXPECT_TRUE(rc::check("derivatives", [] {
+    SphereField field;
+    field.spheres.push_back({genVec(150), 0.3});
+    SplineProblem prob = genProblem(field);
+    const SplineCost cost(prob);
+    std::vector<double> x = cost.initial();
+    for (double& v : x) v += *rc::gen::inRange(-20, 20) / 100.0;
+    const std::size_t n = x.size(), m = cost.constraints();
+    std::vector<double> g(n), gp(n), jac(m * n), c(m), cp(m), cm(m);
+    cost.objective(x.data(), g.data());
+    cost.penalised(x.data(), gp.data());
+    cost.constraintValues(x.data(), c.data(), jac.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<double> xp = x, xm = x;
+      xp[i] += 1e-6;
+      xm[i] -= 1e-6;
+      const double fo = (cost.objective(xp.data(), nullptr) - cost.objective(xm.data(), nullptr)) / 2e-6;
+      const double fp = (cost.penalised(xp.data(), nullptr) - cost.penalised(xm.data(), nullptr)) / 2e-6;
+      RC_ASSERT(std::abs(fo - g[i]) <= 1e-4 * (1.0 + std::abs(g[i])));
+      RC_ASSERT(std::abs(fp - gp[i]) <= 1e-4 * (1.0 + std::abs(gp[i])));
+      cost.constraintValues(xp.data(), cp.data(), nullptr);
+      cost.constraintValues(xm.data(), cm.data(), nullptr);
+      for (std::size_t r = 0; r < m; ++r)
+        RC_ASSERT(std::abs((cp[r] - cm[r]) / 2e-6 - jac[r * n + i]) <= 1e-4 * (1.0 + std::abs(jac[r * n + i])));
+    }
+  }));
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, OptimiserConformance, ::testing::Values(Backend::NLopt, Backend::Ipopt),
                          [](const ::testing::TestParamInfo<Backend>& p) { return backendName(p.param); });

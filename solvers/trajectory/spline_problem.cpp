@@ -88,7 +88,11 @@ void SplineCost::fold(const std::vector<Vec3>& dQ, double* grad) const {
   }
 }
 
-double SplineCost::objective(const double* x, double* grad) const {
+double SplineCost::objective(const double* x, double* grad) const { return evaluate(x, grad, false); }
+
+double SplineCost::penalised(const double* x, double* grad) const { return evaluate(x, grad, true); }
+
+double SplineCost::evaluate(const double* x, double* grad, bool with_penalty) const {
   const std::vector<Vec3> q = controlPoints(x);
   std::vector<Vec3> dQ(n_, Vec3::Zero());
   double cost = 0.0;
@@ -107,22 +111,27 @@ double SplineCost::objective(const double* x, double* grad) const {
     cost += p_.weights.guide * e.squaredNorm();
     dQ[k] += 2.0 * p_.weights.guide * e;
   }
-  for (const Constraint& c : cons_) {
-    if (c.kind != Kind::Clearance) continue;
-    const auto w = basisWeights(c.u);
-    Vec3 pos = Vec3::Zero();
-    for (std::size_t m = 0; m < 4; ++m) pos += w[m] * q[c.first + m];
-    Vec3 g;
-    const double gap = p_.clearance_safe - p_.field->clearance(pos, &g);
-    if (gap <= 0.0) continue;
-    cost += p_.weights.clearance * gap * gap;
-    for (std::size_t m = 0; m < 4; ++m) dQ[c.first + m] -= 2.0 * p_.weights.clearance * gap * w[m] * g;
+  std::array<Vec3, 4> d;
+  for (std::size_t r = 0; r < cons_.size(); ++r) {
+    const Constraint& c = cons_[r];
+    double gap = 0.0;  // soft clearance: how far below clearance_safe
+    const double value = constraintAt(r, q, d, &gap);
+    if (c.kind == Kind::Clearance && gap > 0.0) {
+      // d holds -w_m ∇clearance / clearance_hard: the soft term's derivative is that times -2 w gap hard.
+      cost += p_.weights.clearance * gap * gap;
+      for (std::size_t m = 0; m < 4; ++m)
+        dQ[c.first + m] += 2.0 * p_.weights.clearance * gap * p_.clearance_hard * d[m];
+    }
+    if (!with_penalty || value <= 0.0) continue;
+    cost += p_.weights.feasibility * value * value;
+    for (std::size_t m = 0; m < 4 && c.first + m < n_; ++m)
+      dQ[c.first + m] += 2.0 * p_.weights.feasibility * value * d[m];
   }
   if (grad) fold(dQ, grad);
   return cost;
 }
 
-double SplineCost::constraintAt(std::size_t r, const std::vector<Vec3>& q, std::array<Vec3, 4>& d) const {
+double SplineCost::constraintAt(std::size_t r, const std::vector<Vec3>& q, std::array<Vec3, 4>& d, double* gap) const {
   const Constraint& k = cons_[r];
   const double dt = p_.dt;
   d.fill(Vec3::Zero());
@@ -143,9 +152,10 @@ double SplineCost::constraintAt(std::size_t r, const std::vector<Vec3>& q, std::
   Vec3 pos = Vec3::Zero();
   for (std::size_t m = 0; m < 4; ++m) pos += w[m] * q[k.first + m];
   Vec3 g;
-  const double value = (p_.clearance_hard - p_.field->clearance(pos, &g)) / p_.clearance_hard;
+  const double clearance = p_.field->clearance(pos, &g);
+  if (gap) *gap = p_.clearance_safe - clearance;
   for (std::size_t m = 0; m < 4; ++m) d[m] = -w[m] / p_.clearance_hard * g;
-  return value;
+  return (p_.clearance_hard - clearance) / p_.clearance_hard;
 }
 
 void SplineCost::constraintValues(const double* x, double* c, double* jac) const {
@@ -159,26 +169,6 @@ void SplineCost::constraintValues(const double* x, double* c, double* jac) const
     for (std::size_t m = 0; m < 4 && cons_[r].first + m < n_; ++m) dQ[cons_[r].first + m] = d[m];
     fold(dQ, jac + r * variables());
   }
-}
-
-double SplineCost::penalised(const double* x, double* grad) const {
-  double cost = objective(x, grad);
-  const std::vector<Vec3> q = controlPoints(x);
-  std::vector<Vec3> dQ(n_, Vec3::Zero());
-  std::array<Vec3, 4> d;
-  for (std::size_t r = 0; r < cons_.size(); ++r) {
-    const double c = constraintAt(r, q, d);
-    if (c <= 0.0) continue;
-    cost += p_.weights.feasibility * c * c;
-    for (std::size_t m = 0; m < 4 && cons_[r].first + m < n_; ++m)
-      dQ[cons_[r].first + m] += 2.0 * p_.weights.feasibility * c * d[m];
-  }
-  if (grad) {
-    std::vector<double> extra(variables());
-    fold(dQ, extra.data());
-    for (std::size_t j = 0; j < extra.size(); ++j) grad[j] += extra[j];
-  }
-  return cost;
 }
 
 void SplineCost::hessian(const double* x, double obj_factor, const double* lambda, double* lower) const {

@@ -76,7 +76,10 @@ class SplineCost {
     double u;           // clearance sample position in its span
   };
   // Value of constraint r and its derivative by the (up to) four control points from cons_[r].first on.
-  double constraintAt(std::size_t r, const std::vector<Vec3>& q, std::array<Vec3, 4>& d) const;
+  // For a clearance constraint, gap (if not null) gets clearance_safe minus the clearance.
+  double constraintAt(std::size_t r, const std::vector<Vec3>& q, std::array<Vec3, 4>& d, double* gap = nullptr) const;
+  // The objective, plus the feasibility penalty when with_penalty; one field query per sample.
+  double evaluate(const double* x, double* grad, bool with_penalty) const;
   // d(value)/dQ for every control point, folded onto the variables (fixed points drop out, the eliminated end
   // point distributes onto the two before it).
   void fold(const std::vector<Vec3>& dQ, double* grad) const;
