@@ -133,13 +133,56 @@ RunOutcome collect(const Job& job, int status, const rusage& ru, double wall_s) 
   return o;
 }
 
+Status writeOutputs(const BenchOptions& o, const std::vector<Job>& jobs, const std::vector<RunOutcome>& outcomes,
+                    const std::map<std::string, long>& sim_rss, bool complete) {
+  // Children finish in any order with jobs > 1: report them in job order.
+  std::vector<RunOutcome> ordered;
+  for (const Job& j : jobs)
+    for (const RunOutcome& r : outcomes)
+      if (!j.simulator_only && r.scenario == j.scenario && r.method == j.run.method && r.seed == j.run.seed)
+        ordered.push_back(r);
+  std::size_t planned = 0;
+  for (const Job& j : jobs) planned += j.simulator_only ? 0 : 1;
+  const nlohmann::json header = {{"machine", machine()},
+                                 {"date", utcDate()},
+                                 {"quick", o.quick},
+                                 {"jobs", o.jobs},
+                                 {"max_sim_time_s", o.max_sim_time_s},
+                                 {"complete", complete},
+                                 {"runs_done", ordered.size()},
+                                 {"runs_planned", planned}};
+  nlohmann::json tables = benchTables(ordered, sim_rss);
+  auto plots = benchPlots(ordered, o.out_dir);
+  if (!plots.ok()) return plots.error();
+  tables["plots"] = plots.value();
+  nlohmann::json runs = nlohmann::json::array();
+  for (const RunOutcome& r : ordered) {
+    nlohmann::json j = r.ok ? r.report : nlohmann::json{{"world", r.scenario}, {"method", r.method}, {"seed", r.seed}};
+    j["scenario"] = r.scenario;
+    j["peak_rss_mb"] = static_cast<double>(r.peak_rss_kb) / 1024.0;
+    j["wall_s"] = r.wall_s;
+    if (!r.ok) j["error"] = r.error;
+    runs.push_back(j);
+  }
+  {
+    std::ofstream out(o.out_dir + "/bench.json");
+    if (!out) return Error{"cannot write", o.out_dir + "/bench.json"};
+    out << nlohmann::json{{"header", header}, {"runs", runs}, {"tables", tables}}.dump(2) << "\n";
+  }
+  std::ofstream md(o.out_dir + "/bench.md");
+  if (!md) return Error{"cannot write", o.out_dir + "/bench.md"};
+  md << benchMarkdown(tables, header);
+  return Ok{};
+}
+
 }  // namespace
 
 Status runBench(const BenchOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir + "/runs", ec);
   if (ec) return Error{"cannot create: " + ec.message(), o.out_dir};
-  std::vector<Job> jobs;
+  // Every scenario's first seed first, the other seeds after: a run cut short still has every world.
+  std::vector<Job> jobs, later;
   for (const Scenario& sc : benchScenarios(o.quick, o.shared_dir)) {
     MethodRun base;
     base.world = sc.world;
@@ -156,9 +199,10 @@ Status runBench(const BenchOptions& o) {
         r.seed = seed;
         r.method = method;
         r.out_dir = o.out_dir + "/runs/" + sc.name + "_" + method + "_s" + std::to_string(seed);
-        jobs.push_back({sc.name, sc.tunnel_length_m, false, r});
+        (seed == sc.seeds.front() ? jobs : later).push_back({sc.name, sc.tunnel_length_m, false, r});
       }
   }
+  jobs.insert(jobs.end(), later.begin(), later.end());
   std::vector<RunOutcome> outcomes;
   std::map<std::string, long> sim_rss;
   std::map<pid_t, std::pair<std::size_t, double>> running;  // pid -> job, start time
@@ -203,40 +247,10 @@ Status runBench(const BenchOptions& o) {
                    job.scenario.c_str(), job.run.method.c_str(), static_cast<unsigned long long>(job.run.seed),
                    out.error.c_str());
     outcomes.push_back(std::move(out));
+    // Written after every run, so that a bench cut short leaves the tables of what it finished.
+    if (Status s = writeOutputs(o, jobs, outcomes, sim_rss, done == jobs.size()); !s) return s;
   }
-  // Children finish in any order with jobs > 1: report them in job order.
-  std::vector<RunOutcome> ordered;
-  for (const Job& j : jobs)
-    for (RunOutcome& r : outcomes)
-      if (!j.simulator_only && r.scenario == j.scenario && r.method == j.run.method && r.seed == j.run.seed)
-        ordered.push_back(std::move(r));
-  const nlohmann::json header = {{"machine", machine()},
-                                 {"date", utcDate()},
-                                 {"quick", o.quick},
-                                 {"jobs", o.jobs},
-                                 {"max_sim_time_s", o.max_sim_time_s}};
-  nlohmann::json tables = benchTables(ordered, sim_rss);
-  auto plots = benchPlots(ordered, o.out_dir);
-  if (!plots.ok()) return plots.error();
-  tables["plots"] = plots.value();
-  nlohmann::json runs = nlohmann::json::array();
-  for (const RunOutcome& r : ordered) {
-    nlohmann::json j = r.ok ? r.report : nlohmann::json{{"world", r.scenario}, {"method", r.method}, {"seed", r.seed}};
-    j["scenario"] = r.scenario;
-    j["peak_rss_mb"] = static_cast<double>(r.peak_rss_kb) / 1024.0;
-    j["wall_s"] = r.wall_s;
-    if (!r.ok) j["error"] = r.error;
-    runs.push_back(j);
-  }
-  {
-    std::ofstream out(o.out_dir + "/bench.json");
-    if (!out) return Error{"cannot write", o.out_dir + "/bench.json"};
-    out << nlohmann::json{{"header", header}, {"runs", runs}, {"tables", tables}}.dump(2) << "\n";
-  }
-  std::ofstream md(o.out_dir + "/bench.md");
-  if (!md) return Error{"cannot write", o.out_dir + "/bench.md"};
-  md << benchMarkdown(tables, header);
-  std::fprintf(stderr, "bench: %zu runs in %.0f s -> %s/bench.md, bench.json\n", ordered.size(), now() - t_start,
+  std::fprintf(stderr, "bench: %zu runs in %.0f s -> %s/bench.md, bench.json\n", outcomes.size(), now() - t_start,
                o.out_dir.c_str());
   return Ok{};
 }

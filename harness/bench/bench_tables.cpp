@@ -196,6 +196,9 @@ std::string fmt(const nlohmann::json& v, const char* f = "%.3f") {
 
 std::string benchMarkdown(const nlohmann::json& t, const nlohmann::json& header) {
   std::string md = "# omnitopo bench" + std::string(header.value("quick", false) ? " (quick)" : "") + "\n\n";
+  if (!header.value("complete", true))
+    md += "**Incomplete: " + std::to_string(header.value("runs_done", 0)) + " of " +
+          std::to_string(header.value("runs_planned", 0)) + " runs done so far.**\n\n";
   md += "Machine: " + header.value("machine", std::string("?")) + "; date " + header.value("date", std::string("?")) +
         "; " + std::to_string(header.value("jobs", 1)) + " run(s) at a time, each in its own forked process" +
         (header.value("max_sim_time_s", 0.0) > 0.0
