@@ -3,25 +3,36 @@
 // from that frame only, the front-end path along the global node path, a B-spline optimised by the chosen
 // backend (NLopt or Ipopt), and a certificate checked on the resulting Trajectory before it is returned.
 //
-// How the explorer calls it (planner/explorer.cpp), once per frame or whenever it re-plans:
+// How the explorer calls it (planner/explorer.cpp). Call it on EVERY frame while a target is being flown, not
+// only when the target changes: each call re-checks the kept plan against the new frame (fast path, ~0.03 ms
+// after the grid) and re-plans when it is blocked by new depth, when the guide's last point (the target)
+// changes, or when less than keep_min_remaining_s of the optimised part is left (the periodic re-plan).
 //
-//   // once: auto lp = LocalPlanner::create(LocalPlannerConfig{}, clock);   // clock: as Explorer's
-//   const VehicleState s{frame.stamp_s, trajectory_.position(t), trajectory_.velocity(t),
-//                        trajectory_.acceleration(t)};                       // the state being flown at t
-//   auto r = lp.plan(frame, s, node_positions_W, /*is_final_target=*/true);  // node path to the target
-//   if (!r.ok()) ... bad input (non-finite state, empty guide): keep the old trajectory, report r.error()
-//   trajectory_ = r.value().trajectory;   // starts at s.t with s's position and velocity (no jump)
-//   r.value().certificate  -> report.json trajectory block (max_speed, max_acc, min_clearance_m)
-//   r.value().stats        -> failures / fallbacks counts, timing_ms.local_traj (stats.total_ms)
-//   lp.bytes()             -> memory_bytes.local_grid
+//   // member, once:  LocalPlanner lp_ = LocalPlanner::create(cfg.local, clock_).value();  (create() is a Result)
+//   const double t = frame.stamp_s;
+//   const VehicleState s{t, trajectory_.position(t), trajectory_.velocity(t), trajectory_.acceleration(t)};
+//   std::vector<Vec3> guide;                        // node path to the target, world frame, ≥ 1 point
+//   for (NodeId id : gp->path.nodes) guide.push_back(graph_.find(id)->position_W);
+//   auto r = lp_.plan(frame, s, guide, /*is_final_target=*/true, /*bounds_W=*/std::nullopt);
+//   if (!r.ok()) { ... }                            // bad input only (non-finite state or guide, bad pose)
+//   trajectory_ = r.value().trajectory;             // passes through s at t: no jump (EXPL-4 holds)
+//   step.timing.local_traj_ms = r.value().stats.total_ms;      // report timing_ms.local_traj
+//   step.memory.local_grid = lp_.bytes();                      // report memory_bytes.local_grid
+//   r.value().certificate  -> report.json trajectory block (max_speed, max_acc, min_clearance_m, ok)
+//   r.value().stats        -> count failed (optimiser failures) and fallback != None (fallbacks flown)
 //
-// trajectory is always safe to hand to the vehicle in the sense below; it ends at rest, so a caller that stops
-// re-planning stops the vehicle. When stats.failed, the planner already fell back (stats.fallback):
+// Two things in explorer.cpp read trajectory_.arcs() and will not see the optimised cubic pieces: the arrival
+// times (arcs with a < 0) and blockedAhead() (the straight piece being flown). With this planner, arrival is the
+// trajectory's end (it ends at rest at the target when it reaches it), and blocking is what the certificate
+// checks on every frame. The segment follower stays selectable: keep calling Trajectory::restToRest instead.
+//
+// The returned trajectory ends at rest, so a caller that stops re-planning stops the vehicle. When
+// stats.failed, the planner already fell back (stats.fallback):
 //   Follower: brake to rest, then the straight-segment follower (Trajectory::restToRest) along the front-end
 //             path at follower_speed_fraction * v_max, used only when it passes the certificate;
 //   Stop:     brake to rest at a_max along the current velocity (hold when at rest); its certificate is
 //             reported as it is (ok may be false: the start is inside an inflated obstacle, say) and the caller
-//             should re-plan on the next frame.
+//             should re-plan on the next frame (the explorer's attempt counting then applies).
 // certificate.ok is true exactly when the returned trajectory passed the certificate.
 
 #include <cstddef>

@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(local_planner omnitopo_local)
