@@ -32,15 +32,14 @@ class Rng {
 // assignment reduced cost (kro124p 1.5x, ftv64 4x less work); 5 or 7 candidates cost more than they gained.
 constexpr int kCandidates = 6;   // cheapest successors and predecessors per node
 constexpr int kKickWindow = 30;  // longest segment a kick moves (50: 1.4x more work on kro124p)
-// LK steps per move: at most a (2 kMaxDepth + 1)-opt move, the kBreadth best open first steps each tried one
+// LK steps per move: two (a sequential 5-opt move), the kBreadth best open first steps each tried one
 // level deeper. Sequential 5-opt with breadth 3 needed 4-10x less work on ft53 than depth 3 with breadth 1.
-constexpr int kMaxDepth = 2;
 constexpr int kBreadth = 3;
 
 /// A Hamiltonian path held as forward runs of the current tour (never reversed): run r covers tour
 /// positions lo, lo+1, ..., lo+len-1 (cyclic) and starts at path index first[r].
 struct Path {
-  static constexpr int kMaxRuns = 2 * kMaxDepth + 1;
+  static constexpr int kMaxRuns = 5;  // two steps
   int lo[kMaxRuns];
   int len[kMaxRuns];
   int first[kMaxRuns];
@@ -163,8 +162,8 @@ class Search {
 
   void buildCandidates() {
     const int k = std::min(kCandidates, n_ - 1);
-    out_.assign(static_cast<std::size_t>(n_) * k, 0);
-    in_.assign(static_cast<std::size_t>(n_) * k, 0);
+    out_.assign(static_cast<std::size_t>(n_) * k, {});
+    in_.assign(static_cast<std::size_t>(n_) * k, {});
     k_ = k;
     std::vector<int> others;
     for (int i = 0; i < n_; ++i) {
@@ -173,27 +172,28 @@ class Search {
         if (j != i) others.push_back(j);
       std::partial_sort(others.begin(), others.begin() + k, others.end(),
                         [&](int x, int y) { return arc(i, x) != arc(i, y) ? arc(i, x) < arc(i, y) : x < y; });
-      std::copy_n(others.begin(), k, out_.begin() + static_cast<std::ptrdiff_t>(i) * k);
+      for (int r = 0; r < k; ++r) out_[static_cast<std::size_t>(i * k + r)] = {others[r], arc(i, others[r])};
       std::partial_sort(others.begin(), others.begin() + k, others.end(),
                         [&](int x, int y) { return arc(x, i) != arc(y, i) ? arc(x, i) < arc(y, i) : x < y; });
-      std::copy_n(others.begin(), k, in_.begin() + static_cast<std::ptrdiff_t>(i) * k);
+      for (int r = 0; r < k; ++r) in_[static_cast<std::size_t>(i * k + r)] = {others[r], arc(others[r], i)};
     }
   }
 
-  // --- the path: index of a node, node at an index ---
-  int indexOf(const Path& p, int x) const {
-    const int px = pos_[x];
-    for (int r = 0; r < p.runs; ++r) {
-      int off = px - p.lo[r];
-      if (off < 0) off += n_;
-      if (off < p.len[r]) return p.first[r] + off;
-    }
-    return -1;  // unreachable: every node is on the path
+  // --- the path s_ ... e: a node's offset t = pos - pos(s_) (mod n) on the tour, mapped to a path index ---
+  /// The order of the path after at most one step (ib, id1): P[0, ib) P[id1, n) P[ib, id1) of the tour's
+  /// offsets; ib = id1 = n is the tour itself. Index and offset are O(1) (a run list would need a search).
+  struct View {
+    int ib, id1;
+    int index(int t, int n) const { return t < ib ? t : t < id1 ? t + n - id1 : t - id1 + ib; }
+    int offset(int i, int n) const { return i < ib ? i : i < ib + n - id1 ? i - ib + id1 : i - n + id1; }
+  };
+  int indexOf(const View& v, int x) const {
+    int t = pos_[x] - pos_[s_];
+    if (t < 0) t += n_;
+    return v.index(t, n_);
   }
-  int nodeAt(const Path& p, int idx) const {
-    int r = 0;
-    while (idx >= p.first[r] + p.len[r]) ++r;
-    const int q = p.lo[r] + idx - p.first[r];
+  int nodeAt(const View& v, int idx) const {
+    int q = pos_[s_] + v.offset(idx, n_);
     return tour_[q >= n_ ? q - n_ : q];
   }
   /// Appends path indices [from, to) of p to out.
@@ -221,15 +221,16 @@ class Search {
     int ib, id1, d;
   };
 
-  /// LK chain: the path s_ ... e (gain g = removed - added so far) is extended by one step: a new arc
-  /// e -> b splits it into s_..b- and a cycle b..e; removing d -> d+ on that cycle and adding b- -> d+
-  /// gives the path s_..b- d+..e b..d. Closing with d -> s_ ends the move. Applies the first improving
-  /// closed move (first found: greedier choices measured worse), else goes one step deeper with the open
-  /// step of largest gain.
-  bool extend(const Path& p, int e, Cost g, int level) {
+  /// LK chain: the path s_ ... e (gain g = removed - added so far; `first` the step that made it, or none)
+  /// is extended by one step: a new arc e -> b splits it into s_..b- and a cycle b..e; removing d -> d+ on
+  /// that cycle and adding b- -> d+ gives the path s_..b- d+..e b..d. Closing with d -> s_ ends the move.
+  /// Applies the first improving closed move (first found: greedier choices measured worse), else tries the
+  /// kBreadth open first steps of largest gain one step deeper (two steps: a sequential 5-opt move).
+  bool extend(int e, Cost g, const Step* first) {
     Step keep[kBreadth];
     int kept = 0;
-    const int breadth = level + 1 < kMaxDepth ? kBreadth : 0;
+    const int breadth = first == nullptr ? kBreadth : 0;
+    const View v = first == nullptr ? View{n_, n_} : View{first->ib, first->id1};
     Cost best_close = 0;
     Step close{};
     const int s = s_;
@@ -251,43 +252,49 @@ class Search {
       }
       keep[k] = {gd, ib, id1, d};
     };
-    const int* out_e = &out_[static_cast<std::size_t>(e) * k_];
-    const int* in_s = &in_[static_cast<std::size_t>(s) * k_];
-    // The closing candidates d -> s and their successors do not depend on b: locate them once.
+    const Candidate* out_e = &out_[static_cast<std::size_t>(e) * k_];
+    const Candidate* in_s = &in_[static_cast<std::size_t>(s) * k_];
+    // The closing candidates d -> s and their successors do not depend on b: located once, at the first b.
     int id_s[kCandidates], d1_s[kCandidates];
-    for (int cd = 0; cd < k_; ++cd) {
-      const int d = in_s[cd];
-      id_s[cd] = d == s ? -1 : indexOf(p, d);
-      d1_s[cd] = id_s[cd] >= 0 && id_s[cd] < n_ - 1 ? nodeAt(p, id_s[cd] + 1) : -1;
-    }
+    bool located = false;
     for (int cb = 0; cb < k_ && best_close == 0; ++cb) {
-      const int b = out_e[cb];
+      const int b = out_e[cb].node;
       if (b == s) continue;
-      const Cost g1 = g - arc(e, b);
-      if (g1 <= 0) continue;
-      const int ib = indexOf(p, b);
-      const int b0 = nodeAt(p, ib - 1);
+      const Cost g1 = g - out_e[cb].cost;
+      if (g1 <= 0) break;  // candidates are cheapest first: no later b has a positive gain either
+      if (!located) {
+        for (int cd = 0; cd < k_; ++cd) {
+          const int d = in_s[cd].node;
+          id_s[cd] = d == s ? -1 : indexOf(v, d);
+          d1_s[cd] = id_s[cd] >= 0 && id_s[cd] < n_ - 1 ? nodeAt(v, id_s[cd] + 1) : -1;
+        }
+        located = true;
+      }
+      const int ib = indexOf(v, b);
+      const int b0 = nodeAt(v, ib - 1);
       const Cost g2 = g1 + arc(b0, b);
-      const int* out_b0 = &out_[static_cast<std::size_t>(b0) * k_];
+      const Candidate* out_b0 = &out_[static_cast<std::size_t>(b0) * k_];
       for (int cd = 0; cd < k_ && best_close == 0; ++cd) {  // new arc b- -> d+ a candidate of b-
-        const int d1 = out_b0[cd];
-        const int id1 = d1 == s ? 0 : indexOf(p, d1);
+        const int d1 = out_b0[cd].node;
+        const int id1 = d1 == s ? 0 : indexOf(v, d1);
         if (id1 <= ib) continue;
-        consider(g2 - arc(b0, d1), ib, nodeAt(p, id1 - 1), d1, id1);
+        consider(g2 - out_b0[cd].cost, ib, nodeAt(v, id1 - 1), d1, id1);
       }
       for (int cd = 0; cd < k_ && best_close == 0; ++cd) {  // closing arc d -> s a candidate of s
         const int id = id_s[cd];
         if (id < ib || id >= n_ - 1) continue;
-        consider(g2 - arc(b0, d1_s[cd]), ib, in_s[cd], d1_s[cd], id + 1);
+        consider(g2 - arc(b0, d1_s[cd]), ib, in_s[cd].node, d1_s[cd], id + 1);
       }
     }
     if (best_close > 0) {
+      Path p;
+      p.append(pos_[s], n_);
+      if (first != nullptr) p = stepped(p, first->ib, first->id1);
       apply(stepped(p, close.ib, close.id1), best_close);
       return true;
     }
-    if (level + 1 >= kMaxDepth) return false;
     for (int k = 0; k < kept; ++k)
-      if (extend(stepped(p, keep[k].ib, keep[k].id1), keep[k].d, keep[k].gain, level + 1)) return true;
+      if (extend(keep[k].d, keep[k].gain, &keep[k])) return true;
     return false;
   }
 
@@ -313,25 +320,26 @@ class Search {
   /// its arcs change cost too: gain counts both directions' sums).
   bool twoOpt(int a) {
     const int a1 = succ(a);
-    prefixSums();
     const int pa1 = pos_[a1];
+    const Cost removed = arc(a, a1);
     auto gainOf = [&](int c) -> Cost {
+      prefixSums();
       const int c1 = succ(c);
       const int pc = pos_[c];
-      return arc(a, a1) + arc(c, c1) + span(fwd_, pa1, pc) - arc(a, c) - arc(a1, c1) - span(bwd_, pa1, pc);
+      return removed + arc(c, c1) + span(fwd_, pa1, pc) - arc(a, c) - arc(a1, c1) - span(bwd_, pa1, pc);
     };
-    const int* out_a = &out_[static_cast<std::size_t>(a) * k_];
+    const Candidate* out_a = &out_[static_cast<std::size_t>(a) * k_];
     for (int k = 0; k < k_; ++k) {  // new arc a -> c a candidate
-      const int c = out_a[k];
-      if (c == a1 || c == a) continue;
-      if (arc(a, a1) - arc(a, c) <= 0) continue;
+      const int c = out_a[k].node;
+      if (removed - out_a[k].cost <= 0) break;  // cheapest first: no later c gains either
+      if (c == a1) continue;
       const Cost g = gainOf(c);
       if (g > 0) return reverse(a1, c, g);
     }
-    const int* out_a1 = &out_[static_cast<std::size_t>(a1) * k_];
+    const Candidate* out_a1 = &out_[static_cast<std::size_t>(a1) * k_];
     for (int k = 0; k < k_; ++k) {  // new arc a1 -> c1 a candidate
-      const int c1 = out_a1[k];
-      if (c1 == a || c1 == a1) continue;
+      const int c1 = out_a1[k].node;
+      if (c1 == a) continue;
       const int c = tour_[pos_[c1] == 0 ? n_ - 1 : pos_[c1] - 1];
       if (c == a1) continue;
       const Cost g = gainOf(c);
@@ -365,9 +373,7 @@ class Search {
   /// One improving move that removes the arc a -> succ(a): the reversal-free chain first, then 2-opt.
   bool improveFrom(int a) {
     s_ = succ(a);
-    Path p;
-    p.append(pos_[s_], n_);
-    if (extend(p, a, arc(a, s_), 0)) return true;
+    if (extend(a, arc(a, s_), nullptr)) return true;
     return twoOpt(a);
   }
 
@@ -404,7 +410,11 @@ class Search {
   int k_ = 0;
   int s_ = 0;  // start of the path the current chain works on
   std::vector<int> tour_, pos_, tmp_;
-  std::vector<int> out_, in_;  // n * k_ candidate successors / predecessors, best first
+  struct Candidate {
+    int node;
+    Cost cost;  // of the arc to (out_) or from (in_) node: read next to the id, not from the matrix
+  };
+  std::vector<Candidate> out_, in_;  // n * k_ candidate successors / predecessors, cheapest first
   std::vector<int> queue_;
   std::size_t head_ = 0;
   std::vector<char> queued_;
