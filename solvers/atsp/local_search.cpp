@@ -428,10 +428,12 @@ class Search {
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
 // Above n = 12: 300 kicks or 5n, whichever is more (measured on TSPLIB over 30 seeds: 80% of the runs reach
-// the optimum within 210 kicks on ft53, 360 on ftv38 and 480 on kro124p).
+// the optimum within 210 kicks on ft53, 360 on ftv38 and 480 on kro124p). Up to 12: 8n (random costs, 200
+// instances per n in 5..12: 4n missed the optimum on 6, by up to 12%; 8n on 2, by at most 2.5%). solve()
+// takes Held-Karp there, 10x faster still, so these kicks buy quality for direct calls only.
 std::uint64_t defaultKicks(std::size_t n) {
   const auto k = static_cast<std::uint64_t>(n);
-  return n <= 12 ? 4 * k : std::max<std::uint64_t>(300, 5 * k);
+  return n <= 12 ? 8 * k : std::max<std::uint64_t>(300, 5 * k);
 }
 
 namespace detail {

@@ -17,7 +17,7 @@ namespace omnitopo::atsp {
 /// Local search's guarantees: heuristic, anytime (a time/kick limit returns its best tour).
 Guarantees localSearchGuarantees();
 
-/// Kicks used when options.max_kicks == 0: 4n for n <= 12 (the sub-0.1 ms frontier case), max(300, 5n) above.
+/// Kicks used when options.max_kicks == 0: 8n for n <= 12, max(300, 5n) above.
 std::uint64_t defaultKicks(std::size_t n);
 
 /// Best order found by iterated local search. lower_bound is the assignment bound; proven_optimal only
