@@ -30,6 +30,11 @@ Status LocalPlannerConfig::validate() const {
   if (!(std::isfinite(clearance_safe_m) && clearance_safe_m >= clearance_hard_m))
     return Error{"must be finite and ≥ clearance_hard_m", "local_planner.clearance_safe_m"};
   if (attempts < 1) return Error{"must be at least 1", "local_planner.attempts"};
+  // A free end velocity is followed by braking, which must fit between the clipped end and the window's faces.
+  const double v_lim = limit_fraction * v_max;
+  if (front_end.window_edge_m < v_lim * v_lim / (2.0 * a_max))
+    return Error{"must leave room to brake from limit_fraction * v_max at a_max",
+                 "local_planner.front_end.window_edge_m"};
   if (!(std::isfinite(field_margin_m) && field_margin_m >= clearance_safe_m))
     return Error{"must be finite and ≥ clearance_safe_m", "local_planner.field_margin_m"};
   if (!fraction(follower_speed_fraction)) return Error{"must be in (0, 1]", "local_planner.follower_speed_fraction"};

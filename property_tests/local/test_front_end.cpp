@@ -57,10 +57,10 @@ RC_GTEST_PROP(FrontEnd, pathIsFreeStartsAtTheVehicleAndStaysInTheWindow, ()) {
 // spec: LOCAL-3
 TEST(FrontEnd, goesAroundAWallThatBlocksTheGuide) {
   std::vector<Vec3> pts;
-  scene::addWallX(pts, 1.2, -1.0, 1.0, -1.5, 1.5);
+  scene::addWallX(pts, 0.9, -1.0, 1.0, -1.5, 1.5);
   LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
   ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
-  const auto r = frontEndPath(grid, Vec3::Zero(), {Vec3::Zero(), Vec3(2.2, 0, 0)}, FrontEndConfig{});
+  const auto r = frontEndPath(grid, Vec3::Zero(), {Vec3::Zero(), Vec3(1.7, 0, 0)}, FrontEndConfig{});
   ASSERT_TRUE(r.ok()) << r.error().describe();
   EXPECT_TRUE(r.value().used_rrt);
   EXPECT_TRUE(r.value().reaches_guide_end);

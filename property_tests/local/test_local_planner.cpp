@@ -164,6 +164,9 @@ TEST(LocalPlanner, badInputIsAnError) {
   c.clearance_hard_m = 0.1;
   EXPECT_EQ(c.validate().error().where, "local_planner.clearance_hard_m");
   c = LocalPlannerConfig{};
+  c.front_end.window_edge_m = 0.3;  // no room to brake from 1.8 m/s before the window's face
+  EXPECT_EQ(c.validate().error().where, "local_planner.front_end.window_edge_m");
+  c = LocalPlannerConfig{};
   c.limit_fraction = 1.5;
   EXPECT_EQ(c.validate().error().where, "local_planner.limit_fraction");
   EXPECT_EQ(LocalPlanner::create(LocalPlannerConfig{}, nullptr).error().where, "local_planner.clock");
