@@ -1,10 +1,11 @@
 // bench_atsp: for every file in ../shared/tsplib, n, optimum, exact (time, proven or gap) and heuristic
-// (optimum hits, worst gap, median time over 5 seeds); then random instances (heuristic and solve() median
+// (optimum hits, worst gap, median wall and CPU time over 5 seeds); then random instances (heuristic and solve() median
 // times). Prints markdown tables; asserts nothing. Usage: bench_atsp [exact_time_limit_s (default 10)]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -31,6 +32,10 @@ double timeMs(F&& f) {
   f();
   return (nowS() - t0) * 1e3;
 }
+
+/// Process CPU time in ms: on the shared build machine (load 7-8 on 2 cores) wall time is 2x or more of it
+/// and varies run to run; CPU time is the steadier figure to compare versions by.
+double cpuMs() { return 1e3 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 atsp::CostMatrix randomMatrix(std::size_t n, std::uint64_t seed) {
   std::vector<atsp::Cost> v(n * n);
@@ -59,8 +64,8 @@ int main(int argc, char** argv) {
               exact_limit_s);
   std::printf(
       "| instance | n | optimum | exact solver | exact time (ms) | exact result | heuristic hits | "
-      "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+      "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) | heuristic median CPU (ms) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& path : files) {
     const auto inst = tsplib::load(path.string());
     if (!inst) {
@@ -88,20 +93,22 @@ int main(int argc, char** argv) {
                     ex.value().stop == atsp::StopReason::TimeLimit ? "time limit" : "node limit");
       ex_result = buf;
     }
-    std::vector<double> times, gaps;
+    std::vector<double> times, cpu, gaps;
     int hits = 0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       atsp::Options ho;
       ho.seed = seed;
       Result<atsp::Solution> h = Error{"not run", ""};
+      const double c0 = cpuMs();
       times.push_back(timeMs([&] { h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), ho); }));
+      cpu.push_back(cpuMs() - c0);
       const double gap = 100.0 * static_cast<double>(h.value().cost - opt) / static_cast<double>(opt);
       gaps.push_back(gap);
       hits += h.value().cost == opt ? 1 : 0;
     }
-    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f |\n", inst.value().name.c_str(),
+    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f | %.2f |\n", inst.value().name.c_str(),
                 m.size(), static_cast<long long>(opt), ex ? ex.value().solver.c_str() : "-", ex_ms, ex_result.c_str(),
-                hits, *std::max_element(gaps.begin(), gaps.end()), median(gaps), median(times));
+                hits, *std::max_element(gaps.begin(), gaps.end()), median(gaps), median(times), median(cpu));
   }
 
   std::printf(
