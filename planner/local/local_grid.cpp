@@ -107,32 +107,36 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   std::fill(occupied_.begin(), occupied_.begin() + cells, 0);
   std::fill(blocks_.begin(), blocks_.end(), 0);
   stats_ = LocalGridStats{};
-  const Eigen::Matrix3d R = frame.T_W_B.linear();
+  // Straight to cell coordinates: g = (R p_B + c - origin) / r.
+  const Eigen::Matrix3d R = frame.T_W_B.linear() / r;
+  const Vec3 offset = (c - origin_) / r;
   for (const Point3f& p_B : frame.points_B) {
     if (!p_B.allFinite()) {
       ++stats_.points_non_finite;
       continue;
     }
-    const Vec3 g = (R * p_B.cast<double>() + c - origin_) / r;
-    const Eigen::Vector3d f = g.array().floor();
-    if (f.x() < 0 || f.y() < 0 || f.z() < 0 || f.x() >= nx_ || f.y() >= ny_ || f.z() >= nz_) {
+    const Vec3 g = R * p_B.cast<double>() + offset;
+    if (!(g.x() >= 0.0 && g.y() >= 0.0 && g.z() >= 0.0 && g.x() < nx_ && g.y() < ny_ && g.z() < nz_)) {
       ++stats_.points_outside;
       continue;
     }
     ++stats_.points_used;
-    unsigned char& n = count_[index(static_cast<int>(f.x()), static_cast<int>(f.y()), static_cast<int>(f.z()))];
+    // Truncation is the floor here: every coordinate is ≥ 0.
+    unsigned char& n = count_[index(static_cast<int>(g.x()), static_cast<int>(g.y()), static_cast<int>(g.z()))];
     n = n == 255 ? n : static_cast<unsigned char>(n + 1);
   }
   // A cell is an obstacle when its 3 x 3 x 3 neighbourhood holds min_support points: a lone outlier is not.
   for (int k = 0; k < nz_; ++k)
-    for (int j = 0; j < ny_; ++j)
+    for (int j = 0; j < ny_; ++j) {
+      const std::size_t row = index(0, j, k);
       for (int i = 0; i < nx_; ++i) {
-        if (count_[index(i, j, k)] == 0) continue;
+        if (count_[row + i] == 0) continue;
         int support = 0;
         for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
-          for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj)
-            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di)
-              support += count_[index(di, dj, dk)];
+          for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj) {
+            const unsigned char* near = &count_[index(0, dj, dk)];
+            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di];
+          }
         // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as
         // 1/r²): the support needed grows the same way.
         const double r2 = std::max((centre(i, j, k) - c).squaredNorm(), 1e-6);
@@ -141,10 +145,11 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
           ++stats_.cells_unsupported;
           continue;
         }
-        occupied_[index(i, j, k)] = 1;
+        occupied_[row + i] = 1;
         blocks_[blockIndex(i / kBlock, j / kBlock, k / kBlock)] = 1;
         ++stats_.occupied_cells;
       }
+    }
   field_ready_ = false;
 #ifdef OMNITOPO_CHECKED
   checkInvariants();
