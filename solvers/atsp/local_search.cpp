@@ -57,14 +57,14 @@ struct Path {
 class Search {
  public:
   explicit Search(const detail::WorkMatrix& w)
-      : w_(w), n_(static_cast<int>(w.n)), pos_(w.n), tmp_(w.n), queued_(w.n, 0) {
+      : w_(w), n_(static_cast<int>(w.n)), pos_(w.n), tmp_(w.n), queued_(w.n, 0), fwd_(w.n + 1, 0), bwd_(w.n + 1, 0) {
     buildCandidates();
   }
 
   /// Makes `tour` the current tour; `cost` is its work cost.
   void setTour(const std::vector<int>& tour, Cost cost) {
     tour_ = tour;
-    sums_dirty_ = true;
+    sums_valid_ = 0;
     for (int p = 0; p < n_; ++p) pos_[tour_[p]] = p;
     cost_ = cost;
 #ifdef OMNITOPO_CHECKED
@@ -143,7 +143,7 @@ class Search {
       tour_[q] = tmp_[i];
       pos_[tmp_[i]] = q;
     }
-    sums_dirty_ = true;
+    changed((p + 1) % n_, k);
     for (int x : {a, b1, b2, c1, c2, d1, d2, e}) push(x);
 #ifdef OMNITOPO_CHECKED
     checkInvariants();
@@ -298,18 +298,22 @@ class Search {
     return false;
   }
 
-  /// Forward and backward arc sums along the tour, for O(1) reversal gains (rebuilt lazily, O(n)).
+  /// Forward and backward arc sums along the tour, for O(1) reversal gains: entries up to sums_valid_ are
+  /// current, the rest are rebuilt when a gain is priced (O(n) at most; moves mostly rewrite a suffix).
   void prefixSums() {
-    if (!sums_dirty_) return;
-    fwd_.resize(n_ + 1);
-    bwd_.resize(n_ + 1);
-    fwd_[0] = bwd_[0] = 0;
-    for (int q = 0; q < n_; ++q) {
+    if (sums_valid_ == n_) return;
+    for (int q = sums_valid_; q < n_; ++q) {
       const int x = tour_[q], y = tour_[q + 1 == n_ ? 0 : q + 1];
       fwd_[q + 1] = fwd_[q] + arc(x, y);
       bwd_[q + 1] = bwd_[q] + arc(y, x);
     }
-    sums_dirty_ = false;
+    sums_valid_ = n_;
+  }
+  /// Tour positions first, first + 1, ..., first + count - 1 (cyclic) were rewritten: the arcs from position
+  /// first - 1 on changed, so the sums from entry first on are stale (all of them when the range wraps).
+  void changed(int first, int count) {
+    const int valid = first == 0 || first + count > n_ ? 0 : first - 1;
+    sums_valid_ = std::min(sums_valid_, valid);
   }
   /// Sum over the arcs from position i forward to position j (cyclic), in tour direction or reversed.
   Cost span(const std::vector<Cost>& sums, int i, int j) const {
@@ -352,6 +356,7 @@ class Search {
     int i = pos_[x], j = pos_[y];
     int len = j - i;
     if (len < 0) len += n_;
+    changed(i, len + 1);
     for (int k = 0; k < (len + 1) / 2; ++k) {
       std::swap(tour_[i], tour_[j]);
       pos_[tour_[i]] = i;
@@ -363,7 +368,6 @@ class Search {
     const int after = succ(x);
     for (int v : {before, y, x, after}) push(v);
     cost_ -= gain;
-    sums_dirty_ = true;
 #ifdef OMNITOPO_CHECKED
     checkInvariants();
 #endif
@@ -393,13 +397,13 @@ class Search {
     int q = p.lo[keep] + p.len[keep];
     push(tour_[p.lo[keep]]);
     push(tour_[(q - 1) % n_]);
+    changed(q % n_, k);
     for (int i = 0; i < k; ++i, ++q) {
       if (q >= n_) q -= n_;
       tour_[q] = tmp_[i];
       pos_[tmp_[i]] = q;
     }
     cost_ -= gain;
-    sums_dirty_ = true;
 #ifdef OMNITOPO_CHECKED
     checkInvariants();
 #endif
@@ -419,8 +423,8 @@ class Search {
   std::size_t head_ = 0;
   std::vector<char> queued_;
   Cost cost_ = 0;
-  std::vector<Cost> fwd_, bwd_;  // prefix sums of the tour's arcs forward / reversed
-  bool sums_dirty_ = true;
+  std::vector<Cost> fwd_, bwd_;  // n + 1 prefix sums of the tour's arcs forward / reversed (entry 0 is 0)
+  int sums_valid_ = 0;
 };
 
 }  // namespace
