@@ -1,10 +1,12 @@
 # planner/: graph search, global target selection, trajectories and the exploration loop. Pure: no IO, clock
 # reads only through an injected function, no globals.
+# The trajectory type stands alone: the local planner (planner/local) builds on it and the explorer on both.
+add_library(omnitopo_trajectory STATIC trajectory.cpp)
+target_link_libraries(omnitopo_trajectory PUBLIC omnitopo_core)
 add_library(omnitopo_planner STATIC
   explorer.cpp
   global_planner.cpp
   graph_search.cpp
-  trajectory.cpp
 )
-target_link_libraries(omnitopo_planner PUBLIC omnitopo_core omnitopo_atsp)
+target_link_libraries(omnitopo_planner PUBLIC omnitopo_core omnitopo_atsp omnitopo_trajectory omnitopo_local)
 omnitopo_add_subdirectories()

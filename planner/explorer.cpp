@@ -31,18 +31,91 @@ Status ExplorerConfig::validate() const {
   if (max_attempts < 1) return Error{"must be at least 1", "explorer.max_attempts"};
   if (!(std::isfinite(attempt_grace_s) && attempt_grace_s >= 0.0))
     return Error{"must be finite and ≥ 0", "explorer.attempt_grace_s"};
+  if (!positive(progress_timeout_s)) return Error{"must be finite and positive", "explorer.progress_timeout_s"};
+  if (local_motion == LocalMotion::Optimised) return local.validate();
   return Ok{};
 }
 
-Explorer::Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::function<double()> clock)
-    : cfg_(cfg), graph_(std::move(graph)), clock_(std::move(clock)) {}
+namespace {
 
-Result<Explorer> Explorer::create(const ExplorerConfig& cfg, std::function<double()> clock) {
+// The rest of a polyline from its point nearest p: that distance plus the length after it, and the index of the
+// nearest segment (0 for a single point).
+std::pair<double, std::size_t> remainingAlong(const std::vector<Vec3>& line, const Vec3& p) {
+  if (line.size() < 2) return {line.empty() ? 0.0 : (line.front() - p).norm(), 0};
+  double best = std::numeric_limits<double>::infinity(), rest = 0.0;
+  std::size_t seg = 0;
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+    const Vec3 d = line[k + 1] - line[k];
+    const double u = d.squaredNorm() > 0.0 ? std::clamp((p - line[k]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Vec3 q = line[k] + u * d;
+    if (const double dist = (q - p).norm(); dist < best) {
+      best = dist;
+      seg = k;
+      rest = (line[k + 1] - q).norm();
+    }
+  }
+  for (std::size_t k = seg + 1; k + 1 < line.size(); ++k) rest += (line[k + 1] - line[k]).norm();
+  return {best + rest, seg};
+}
+
+}  // namespace
+
+Explorer::Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::optional<LocalPlanner> local,
+                   std::function<double()> clock)
+    : cfg_(cfg), graph_(std::move(graph)), clock_(std::move(clock)), local_(std::move(local)) {}
+
+Result<Explorer> Explorer::create(const ExplorerConfig& config, std::function<double()> clock) {
+  ExplorerConfig cfg = config;
+  cfg.local.v_max = cfg.v_max;
+  cfg.local.a_max = cfg.a_max;
   if (Status s = cfg.validate(); !s) return s.error();
   if (!clock) return Error{"a clock is needed to time the modules", "explorer.clock"};
   auto g = TopoGraph::create(cfg.graph);
   if (!g.ok()) return g.error();
-  return Explorer(cfg, std::move(g).value(), std::move(clock));
+  std::optional<LocalPlanner> local;
+  if (cfg.local_motion == LocalMotion::Optimised) {
+    auto lp = LocalPlanner::create(cfg.local, clock);
+    if (!lp.ok()) return lp.error();
+    local.emplace(std::move(lp).value());
+  }
+  return Explorer(cfg, std::move(g).value(), std::move(local), std::move(clock));
+}
+
+bool Explorer::onFinalLeg(const Vec3& position, double t) const {
+  if (local_) return guide_.size() < 2 || remainingAlong(guide_, position).second + 2 == guide_.size();
+  return !arrivals_.empty() && arrivals_.back().second == target_ &&
+         (arrivals_.size() == 1 || arrivals_[arrivals_.size() - 2].first <= t);
+}
+
+void Explorer::planLocal(const Frame& frame, double t, Step& out) {
+  const double t0 = clock_();
+  ++stats_.local_plans;
+  // From the commanded state (no jump, EXPL-4); a vehicle at rest starts where the frame says it is.
+  const bool moving = trajectory_.velocity(t).norm() > 0.0;
+  const VehicleState state{t, moving ? trajectory_.position(t) : Vec3(frame.T_W_B.translation()),
+                           moving ? trajectory_.velocity(t) : Vec3::Zero(),
+                           moving ? trajectory_.acceleration(t) : Vec3::Zero()};
+  std::optional<Eigen::AlignedBox3d> bounds;
+  if (cfg_.graph.bounds) bounds = Eigen::AlignedBox3d(cfg_.graph.bounds->min, cfg_.graph.bounds->max);
+  auto r = local_->plan(frame, state, guide_, true, bounds);
+  // The frame and the guide were checked already: an Error here is a bug, not bad data.
+  OMNITOPO_ENSURES("EXPL-6", r.ok());
+  const LocalPlan& lp = r.value();
+  const LocalPlanStats& st = lp.stats;
+  OMNITOPO_ENSURES("EXPL-6", lp.certificate.ok || st.fallback != Fallback::None);
+  if (!st.fast_path) ++stats_.local_replans;
+  if (st.used_rrt) ++stats_.rrt_uses;
+  if (st.failed) ++stats_.optimiser_failures;
+  if (st.fallback == Fallback::Follower) ++stats_.fallback_follower;
+  if (st.fallback == Fallback::Stop) ++stats_.fallback_stop;
+  if (lp.certificate.ok) {
+    stats_.certified_max_speed = std::max(stats_.certified_max_speed, lp.certificate.max_speed);
+    stats_.certified_max_acc = std::max(stats_.certified_max_acc, lp.certificate.max_acc);
+    stats_.certified_min_clearance_m = std::min(stats_.certified_min_clearance_m, lp.certificate.min_clearance_m);
+  }
+  trajectory_ = lp.trajectory;
+  out.command.replanned = out.command.replanned || !st.fast_path;
+  out.timing.local_traj_ms += (clock_() - t0) * 1e3;
 }
 
 NodeId Explorer::lastPassedWaypoint(double t) const {
@@ -124,7 +197,7 @@ void Explorer::failAttempt(NodeId target) {
   dropTarget();
 }
 
-void Explorer::plan(const Descriptor& D, const Vec3& position, double t, Step& out) {
+void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& position, double t, Step& out) {
   const double t1 = clock_();
   current_ = planningOrigin(D, position);
   ++stats_.replans;
@@ -155,6 +228,19 @@ void Explorer::plan(const Descriptor& D, const Vec3& position, double t, Step& o
     OMNITOPO_ENSURES("EXPL-1", finished_);
     trajectory_ = prefix;
     dropTarget();
+  } else if (local_) {
+    guide_.clear();
+    for (NodeId id : gp->path.nodes) guide_.push_back(graph_.find(id)->position_W);
+    target_ = gp->target;
+    invalid_streak_ = 0;
+    blocked_streak_ = 0;
+    progress_best_ = remainingAlong(guide_, position).first;
+    progress_time_ = t;
+    out.command.replanned = true;
+    planLocal(frame, t, out);
+    OMNITOPO_ENSURES("EXPL-4", (trajectory_.position(t) - expected_p).norm() < 1e-6 &&
+                                   (trajectory_.velocity(t) - expected_v).norm() < 1e-6);
+    return;
   } else {
     std::vector<Vec3> points{prefix.endPosition()};
     std::vector<NodeId> nodes{NodeId{}};
@@ -181,6 +267,9 @@ void Explorer::plan(const Descriptor& D, const Vec3& position, double t, Step& o
     target_ = gp->target;
     invalid_streak_ = 0;
     blocked_streak_ = 0;
+    guide_ = points;
+    progress_best_ = remainingAlong(guide_, position).first;
+    progress_time_ = t;
   }
   out.command.replanned = true;
   out.timing.local_traj_ms = (clock_() - t2) * 1e3;
@@ -212,7 +301,7 @@ Result<Step> Explorer::step(const Frame& frame) {
     const Node* goal = graph_.find(target_);
     OMNITOPO_EXPECTS("EXPL-2", goal != nullptr && goal->type == NodeType::Frontier);
     const double dist = (goal->position_W - position).head<2>().norm();
-    const bool at_rest = t >= trajectory_.endTime();
+    const bool at_rest = t >= trajectory_.endTime() || trajectory_.velocity(t).norm() < 1e-9;
     if (dist <= cfg_.reach_radius && at_rest) {
       auto r = graph_.visit(target_, position, D);
       if (!r.ok()) return r.error();
@@ -223,9 +312,7 @@ Result<Step> Explorer::step(const Frame& frame) {
       need_plan = true;
     } else {
       if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
-      const bool final_leg = !arrivals_.empty() && arrivals_.back().second == target_ &&
-                             (arrivals_.size() == 1 || arrivals_[arrivals_.size() - 2].first <= t);
-      if (final_leg && dist < cfg_.correction_range) {
+      if (onFinalLeg(position, t) && dist < cfg_.correction_range) {
         auto check = graph_.checkTarget(target_, position, D);
         OMNITOPO_ENSURES("EXPL-2", check.ok());
         invalid_streak_ = check.value() == TargetCheck::Invalid ? invalid_streak_ + 1 : 0;
@@ -239,8 +326,16 @@ Result<Step> Explorer::step(const Frame& frame) {
         }
       }
       if (!need_plan) {
-        blocked_streak_ = blockedAhead(D, position, t) ? blocked_streak_ + 1 : 0;
-        if (cfg_.blocked_confirmations > 0 && blocked_streak_ >= cfg_.blocked_confirmations) {
+        const double remaining = remainingAlong(guide_, position).first;
+        if (remaining < progress_best_ - 0.05) {
+          progress_best_ = remaining;
+          progress_time_ = t;
+        }
+        blocked_streak_ = !local_ && blockedAhead(D, position, t) ? blocked_streak_ + 1 : 0;
+        if (t - progress_time_ > cfg_.progress_timeout_s) {
+          failAttempt(target_);
+          need_plan = true;
+        } else if (cfg_.blocked_confirmations > 0 && blocked_streak_ >= cfg_.blocked_confirmations) {
           ++stats_.blocked_stops;
           avoidLegAt(t);
           failAttempt(target_);
@@ -248,19 +343,22 @@ Result<Step> Explorer::step(const Frame& frame) {
         } else if (at_rest && t > trajectory_.endTime() + cfg_.attempt_grace_s) {
           failAttempt(target_);
           need_plan = true;
+        } else if (local_) {
+          planLocal(frame, t, out);  // every frame: keep the certified plan, or re-plan around new depth
         }
       }
     }
   } else if (!finished_) {
     need_plan = true;
   }
-  out.timing.map_update_ms = (clock_() - t_begin) * 1e3;
-  if (need_plan) plan(D, position, t, out);
+  out.timing.map_update_ms = (clock_() - t_begin) * 1e3 - out.timing.local_traj_ms;  // less the per-frame local plan
+  if (need_plan) plan(frame, D, position, t, out);
   out.command.trajectory = trajectory_;
   out.command.finished = finished_;
   OMNITOPO_ENSURES("EXPL-1", !finished_ || graph_.frontierCount() == 0);
   out.memory.graph = graph_.bytes() + blocked_edges_.bytes();
-  out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]);
+  out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]) +
+                          guide_.capacity() * sizeof(Vec3) + (local_ ? local_->bytes() : 0);
   out.timing.total_ms = (clock_() - t_begin) * 1e3;
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <vector>
@@ -12,8 +13,15 @@
 #include "core/topo_graph.h"
 #include "planner/exploration_policy.h"
 #include "planner/global_planner.h"
+#include "planner/local/local_planner.h"
 
 namespace omnitopo::planner {
+
+/// How the vehicle is moved along the node path.
+enum class LocalMotion {
+  Optimised,  ///< the local planner (planner/local): grid from each frame, front end, optimised B-spline, certified
+  Follower,   ///< the reference: rest-to-rest straight segments through the path's nodes
+};
 
 /// Everything the explorer needs; validate() before use.
 struct ExplorerConfig {
@@ -30,6 +38,9 @@ struct ExplorerConfig {
   int blocked_confirmations = 2;   ///< consecutive blocked frames before the vehicle stops and re-plans
   int max_attempts = 3;            ///< a target not reached after this many attempts is removed
   double attempt_grace_s = 3.0;    ///< an attempt fails when the trajectory ended this long ago, seconds
+  double progress_timeout_s = 6.0; ///< or when the vehicle came no nearer to its target for this long, seconds
+  LocalMotion local_motion = LocalMotion::Follower;
+  LocalPlannerConfig local;        ///< its v_max and a_max are this config's (set by Explorer::create)
 
   /// The paper read literally (GraphConfig::paperLiteral, no blocked check).
   static ExplorerConfig paperLiteral();
@@ -46,6 +57,15 @@ struct ExplorerStats {
   std::size_t unreachable_removed = 0;
   std::size_t blocked_stops = 0;
   std::size_t blocked_edges = 0;
+  std::size_t local_plans = 0;          ///< local planner calls (optimised motion)
+  std::size_t local_replans = 0;        ///< of which optimised anew (not the kept plan)
+  std::size_t optimiser_failures = 0;   ///< calls where no optimised trajectory passed the certificate
+  std::size_t fallback_follower = 0;    ///< of which flew the follower fallback
+  std::size_t fallback_stop = 0;        ///< of which stopped
+  std::size_t rrt_uses = 0;             ///< calls whose front end needed RRT-Connect
+  double certified_max_speed = 0.0;     ///< over the certificates of the trajectories flown
+  double certified_max_acc = 0.0;
+  double certified_min_clearance_m = std::numeric_limits<double>::infinity();
 };
 
 /// The topological exploration policy ("topo").
@@ -65,10 +85,13 @@ class Explorer : public ExplorationPolicy {
   const ExplorerConfig& config() const { return cfg_; }
 
  private:
-  Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::function<double()> clock);
+  Explorer(const ExplorerConfig& cfg, TopoGraph graph, std::optional<LocalPlanner> local,
+           std::function<double()> clock);
   NodeId lastPassedWaypoint(double t) const;
   NodeId planningOrigin(const Descriptor& D, const Vec3& position) const;
-  void plan(const Descriptor& D, const Vec3& position, double t, Step& out);
+  void plan(const Frame& frame, const Descriptor& D, const Vec3& position, double t, Step& out);
+  void planLocal(const Frame& frame, double t, Step& out);
+  bool onFinalLeg(const Vec3& position, double t) const;
   bool blockedAhead(const Descriptor& D, const Vec3& position, double t) const;
   void failAttempt(NodeId target);
   void avoidLegAt(double t);
@@ -77,6 +100,10 @@ class Explorer : public ExplorationPolicy {
   ExplorerConfig cfg_;
   TopoGraph graph_;
   std::function<double()> clock_;
+  std::optional<LocalPlanner> local_;   // set for optimised motion
+  std::vector<Vec3> guide_;             // the node path to the target, world frame (optimised motion)
+  double progress_best_ = 0.0;          // least distance to the target since it was chosen
+  double progress_time_ = 0.0;          // when it last shrank by progress_step
   NodeId current_;                      // the last node the vehicle stood at (visited or passed)
   NodeId target_;
   Trajectory trajectory_ = Trajectory::hold(Vec3::Zero(), 0.0);

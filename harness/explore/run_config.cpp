@@ -145,7 +145,11 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("correction_confirmations", ex.correction_confirmations)
              .field("blocked_lookahead", ex.blocked_lookahead).field("blocked_half_width", ex.blocked_half_width)
              .field("blocked_confirmations", ex.blocked_confirmations).field("max_attempts", ex.max_attempts)
-             .field("attempt_grace_s", ex.attempt_grace_s);
+             .field("attempt_grace_s", ex.attempt_grace_s).field("progress_timeout_s", ex.progress_timeout_s)
+             .choice("local_motion", {{"optimised", [&] { ex.local_motion = planner::LocalMotion::Optimised; }},
+                                      {"follower", [&] { ex.local_motion = planner::LocalMotion::Follower; }}})
+             .choice("local_backend", {{"nlopt", [&] { ex.local.backend = trajopt::Backend::NLopt; }},
+                                       {"ipopt", [&] { ex.local.backend = trajopt::Backend::Ipopt; }}});
        }},
       {"descriptor", [&](Section& s) {
          double d_max = g.descriptor.d_max;

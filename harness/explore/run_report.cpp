@@ -69,6 +69,21 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"blocked_stops", st.blocked_stops},
                 {"blocked_edges", st.blocked_edges}};
   j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
+  const bool optimised = explorer.config().local_motion == planner::LocalMotion::Optimised;
+  j["trajectory"]["local_motion"] = optimised ? "optimised" : "follower";
+  if (optimised) {
+    // What the certificates of the flown trajectories showed (the figures above are measured by the simulator).
+    const double clearance = std::isfinite(st.certified_min_clearance_m) ? st.certified_min_clearance_m : -1.0;
+    j["trajectory"]["backend"] = trajopt::backendName(explorer.config().local.backend);
+    j["trajectory"]["certified"] = {{"max_speed", st.certified_max_speed},
+                                    {"max_acc", st.certified_max_acc},
+                                    {"min_clearance_m", clearance}};
+    j["trajectory"]["local_plans"] = st.local_plans;
+    j["trajectory"]["local_replans"] = st.local_replans;
+    j["trajectory"]["optimiser_failures"] = st.optimiser_failures;
+    j["trajectory"]["fallbacks"] = {{"follower", st.fallback_follower}, {"stop", st.fallback_stop}};
+    j["trajectory"]["rrt_uses"] = st.rrt_uses;
+  }
   return j;
 }
 

@@ -7,4 +7,4 @@ add_library(omnitopo_local STATIC
   local_planner.cpp
   reference_timing.cpp
 )
-target_link_libraries(omnitopo_local PUBLIC omnitopo_planner omnitopo_trajopt omnitopo_ompl_front)
+target_link_libraries(omnitopo_local PUBLIC omnitopo_trajectory omnitopo_trajopt omnitopo_ompl_front)

@@ -91,6 +91,35 @@ TEST(ExploreEndToEnd, corridorWorldIsExploredWithoutCollision) {
   EXPECT_EQ(r.report["graph"]["frontiers"], 0);
 }
 
+// spec: EXPL-6
+TEST(ExploreEndToEnd, optimisedMotionFliesCertifiedTrajectoriesAndReportsThem) {
+  explore::RunConfig cfg = explore::defaultRunConfig();
+  cfg.sim.max_sim_time_s = 300;
+  cfg.explorer.local_motion = planner::LocalMotion::Optimised;
+  const Outcome r = runIn(sim::makeBuiltinWorld("corridor", 1).value(), cfg);
+  EXPECT_TRUE(r.rec.finished);
+  EXPECT_EQ(r.rec.collisions, 0u);
+  const auto& tr = r.report["trajectory"];
+  EXPECT_EQ(tr["local_motion"], "optimised");
+  EXPECT_GT(tr["local_plans"].get<int>(), 0);
+  EXPECT_LE(tr["certified"]["max_speed"].get<double>(), cfg.explorer.v_max);
+  EXPECT_LE(tr["certified"]["max_acc"].get<double>(), cfg.explorer.a_max);
+  EXPECT_GE(tr["certified"]["min_clearance_m"].get<double>(), cfg.explorer.local.grid.vehicle_radius);
+  EXPECT_GT(r.report["memory_bytes"]["local_grid"].get<double>(), 0.0);
+}
+
+// spec: EXPL-4
+TEST(ExploreEndToEnd, theSegmentFollowerStaysSelectable) {
+  explore::RunConfig cfg = explore::defaultRunConfig();
+  cfg.sim.max_sim_time_s = 300;
+  ASSERT_EQ(cfg.explorer.local_motion, planner::LocalMotion::Follower);  // the default until it is measured worse
+  const Outcome r = runIn(sim::makeBuiltinWorld("corridor", 1).value(), cfg);
+  EXPECT_TRUE(r.rec.finished);
+  EXPECT_EQ(r.rec.collisions, 0u);
+  EXPECT_EQ(r.report["trajectory"]["local_motion"], "follower");
+  EXPECT_GE(r.rec.coverage, 0.9);
+}
+
 // spec: EXPL-2
 TEST(ExploreEndToEnd, aFrontierInsideAWallIsRemovedByNodeCorrection) {
   explore::RunConfig cfg = explore::defaultRunConfig();

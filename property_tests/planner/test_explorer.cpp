@@ -42,6 +42,7 @@ TEST(Explorer, anEdgeFoundBlockedInFlightIsNotPlannedAgain) {
   // the stop is counted, the edge is avoided, and with the start as the only waypoint the blocked frontier
   // cannot be the next target. Node correction is off, so the post cannot remove the target first.
   ExplorerConfig cfg;
+  cfg.local_motion = LocalMotion::Follower;  // the blocked check is the follower's (the local planner avoids)
   cfg.correction_range = 0.0;
   Explorer ex = Explorer::create(cfg, noClock).value();
   std::optional<Vec3> post;
