@@ -89,9 +89,14 @@ nlohmann::json goals(const std::vector<RunOutcome>& runs, const nlohmann::json& 
     const double time_d = over(dense_runs, nlohmann::json::json_pointer("/sim_time_s"));
     add(std::string("topo coverage >= dense on ") + w, fixed(100 * cov_t, 1) + " % vs " + fixed(100 * cov_d, 1) + " %",
         std::isnan(cov_t + cov_d) ? std::nan("") : (cov_t >= cov_d ? 1.0 : -1.0));
+    // Exploration time compares only when every run of both methods finished (a timed-out run has no time).
+    bool all_finished = !topo_runs.empty() && !dense_runs.empty();
+    for (const auto* r : topo_runs) all_finished = all_finished && r->report.value("finished", false);
+    for (const auto* r : dense_runs) all_finished = all_finished && r->report.value("finished", false);
     add(std::string("topo exploration time <= 0.8x dense on ") + w,
-        fixed(time_t, 0) + " s vs " + fixed(time_d, 0) + " s (" + fixed(time_t / time_d, 2) + "x)",
-        std::isnan(time_t + time_d) ? std::nan("") : (time_t <= 0.8 * time_d ? 1.0 : -1.0));
+        fixed(time_t, 0) + " s vs " + fixed(time_d, 0) + " s (" + fixed(time_t / time_d, 2) + "x)" +
+            (all_finished ? "" : ", not every run finished"),
+        !all_finished || std::isnan(time_t + time_d) ? std::nan("") : (time_t <= 0.8 * time_d ? 1.0 : -1.0));
   }
   const nlohmann::json mem = row(t["memory"], "tunnel", "topo");
   const double g = field(mem, "map_graph_mb"), l = field(mem, "map_local_mb");
