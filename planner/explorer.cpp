@@ -28,6 +28,7 @@ Status ExplorerConfig::validate() const {
     return Error{"must be finite and ≥ 0", "explorer.blocked_lookahead"};
   if (!(std::isfinite(blocked_half_width) && blocked_half_width >= 0.0))
     return Error{"must be finite and ≥ 0", "explorer.blocked_half_width"};
+  if (!positive(blocked_height)) return Error{"must be finite and positive", "explorer.blocked_height"};
   if (max_attempts < 1) return Error{"must be at least 1", "explorer.max_attempts"};
   if (!(std::isfinite(attempt_grace_s) && attempt_grace_s >= 0.0))
     return Error{"must be finite and ≥ 0", "explorer.attempt_grace_s"};
@@ -128,7 +129,7 @@ NodeId Explorer::lastPassedWaypoint(double t) const {
   return passed;
 }
 
-bool Explorer::blockedAhead(const Descriptor& D, const Vec3& position, double t) const {
+bool Explorer::blockedAhead(const Frame& frame, const Vec3& position, double t) const {
   const Vec3 v = trajectory_.velocity(t);
   // While braking from the previous plan the vehicle is stopping anyway: only the new plan's pieces count.
   if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6 || t < plan_start_) return false;
@@ -143,6 +144,12 @@ bool Explorer::blockedAhead(const Descriptor& D, const Vec3& position, double t)
     else if (a.t_start > arc->t_start) break;
   const double ahead = std::min(cfg_.blocked_lookahead, (piece_end - position).norm());
   if (ahead <= 1e-6) return false;
+  // Judged in the vehicle's own height band, not the graph's: what passes over or under the body is no block.
+  DescriptorConfig band = cfg_.graph.descriptor;
+  band.height = cfg_.blocked_height;
+  const auto described = makeDescriptor(frame.points_B, frame.T_W_B.linear(), band);
+  OMNITOPO_ENSURES("EXPL-3", described.ok());
+  const Descriptor& D = described.value().descriptor;
   VisibilityConfig corridor = cfg_.graph.visibility;
   corridor.rule = SightRule::Corridor;
   corridor.corridor_half_width = cfg_.blocked_half_width;
@@ -331,7 +338,7 @@ Result<Step> Explorer::step(const Frame& frame) {
           progress_best_ = remaining;
           progress_time_ = t;
         }
-        blocked_streak_ = !local_ && blockedAhead(D, position, t) ? blocked_streak_ + 1 : 0;
+        blocked_streak_ = !local_ && blockedAhead(frame, position, t) ? blocked_streak_ + 1 : 0;
         if (t - progress_time_ > cfg_.progress_timeout_s) {
           failAttempt(target_);
           need_plan = true;

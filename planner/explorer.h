@@ -35,6 +35,7 @@ struct ExplorerConfig {
   int correction_confirmations = 2;  ///< consecutive Invalid verdicts before a target is removed
   double blocked_lookahead = 2.0;  ///< an obstacle this near on the way ahead stops the vehicle, metres
   double blocked_half_width = 0.15; ///< corridor for that check, metres (the vehicle's radius)
+  double blocked_height = 0.4;     ///< height band of that check, metres (the body's 0.3 m and a margin)
   int blocked_confirmations = 2;   ///< consecutive blocked frames before the vehicle stops and re-plans
   int max_attempts = 3;            ///< a target not reached after this many attempts is removed
   double attempt_grace_s = 3.0;    ///< an attempt fails when the trajectory ended this long ago, seconds
@@ -92,7 +93,7 @@ class Explorer : public ExplorationPolicy {
   void plan(const Frame& frame, const Descriptor& D, const Vec3& position, double t, Step& out);
   void planLocal(const Frame& frame, double t, Step& out);
   bool onFinalLeg(const Vec3& position, double t) const;
-  bool blockedAhead(const Descriptor& D, const Vec3& position, double t) const;
+  bool blockedAhead(const Frame& frame, const Vec3& position, double t) const;
   void failAttempt(NodeId target);
   void avoidLegAt(double t);
   void dropTarget();

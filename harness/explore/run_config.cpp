@@ -144,6 +144,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("correction_range", ex.correction_range)
              .field("correction_confirmations", ex.correction_confirmations)
              .field("blocked_lookahead", ex.blocked_lookahead).field("blocked_half_width", ex.blocked_half_width)
+             .field("blocked_height", ex.blocked_height)
              .field("blocked_confirmations", ex.blocked_confirmations).field("max_attempts", ex.max_attempts)
              .field("attempt_grace_s", ex.attempt_grace_s).field("progress_timeout_s", ex.progress_timeout_s)
              .choice("local_motion", {{"optimised", [&] { ex.local_motion = planner::LocalMotion::Optimised; }},
