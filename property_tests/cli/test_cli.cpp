@@ -7,31 +7,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "property_tests/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout only
-};
+using cli_run::CliRun;
 
 // Runs `omnitopo ARGS` through the shell and captures its standard output.
-CliRun omnitopo(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string("'") + OMNITOPO_EXE + "' " + args;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t got;
-  while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, got);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun omnitopo(const std::string& args) { return cli_run::runOmnitopo(args, false); }
 
 TEST(Demo, JsonParsesAndHasCandidates) {
   const CliRun r = omnitopo("demo --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);  // throws (and fails the test) on bad JSON
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);  // throws (and fails the test) on bad JSON
   const auto& d = j.at("descriptor");
   ASSERT_EQ(d.at("sectors").get<int>(), 180);
   ASSERT_EQ(d.at("ranges").size(), 180u);
@@ -57,9 +45,9 @@ TEST(Demo, JsonParsesAndHasCandidates) {
 
 TEST(Demo, TextExitsZero) {
   const CliRun r = omnitopo("demo");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("descriptor: 180 sectors"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("topological graph after addStart"), std::string::npos) << r.out;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("descriptor: 180 sectors"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("topological graph after addStart"), std::string::npos) << r.output;
 }
 
 TEST(Demo, UnknownOptionExitsTwo) { EXPECT_EQ(omnitopo("demo --no-such-option 2>/dev/null").exit_code, 2); }
@@ -68,9 +56,9 @@ TEST(Atsp, Br17HasOptimalLength39) {
   const std::filesystem::path file = std::filesystem::path(OMNITOPO_SHARED_DIR) / "tsplib" / "br17.atsp";
   ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing: configure with -DOMNITOPO_SHARED_DIR=";
   const CliRun r = omnitopo("atsp '" + file.string() + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("length").get<double>(), 39.0) << r.out;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j.at("length").get<double>(), 39.0) << r.output;
 }
 
 }  // namespace

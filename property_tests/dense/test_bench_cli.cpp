@@ -10,25 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "property_tests/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using cli_run::CliRun;
 
-CliRun omnitopo(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string("'") + OMNITOPO_EXE + "' " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t got;
-  while ((got = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, got);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+// Runs `omnitopo ARGS` through the shell and captures its standard output and error.
+CliRun omnitopo(const std::string& args) { return cli_run::runOmnitopo(args, true); }
 
 const char* kReportKeys[] = {"world",      "method",        "seed",     "finished",           "collisions",
                              "sim_time_s", "path_length_m", "coverage", "explored_volume_m3", "iterations",
