@@ -1,11 +1,8 @@
 #include "harness/bench/dense_report.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include "harness/explore/run_report.h"
-#include "harness/report/line_plot.h"
 #include "harness/report/top_down_map.h"
 
 namespace omnitopo::bench {
@@ -65,63 +62,13 @@ nlohmann::json denseReport(const std::string& world, std::uint64_t seed, const e
 Status writeDenseRunFiles(const std::string& dir, const nlohmann::json& report, const explore::RunRecord& rec,
                           const sim::World& world, const sim::GroundTruth& gt, const sim::CoverageTracker& tracker,
                           const dense::DenseExplorer& explorer) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return Error{"cannot create the output directory: " + ec.message(), dir};
-  {
-    std::ofstream out(dir + "/report.json");
-    if (!out) return Error{"cannot write", dir + "/report.json"};
-    out << report.dump(2) << "\n";
-  }
-  {
-    std::ofstream out(dir + "/progress.csv");
-    if (!out) return Error{"cannot write", dir + "/progress.csv"};
-    out << "sim_time_s,coverage,explored_volume_m3,path_length_m,waypoints,frontiers\n";
-    for (const explore::ProgressRow& r : rec.progress)
-      out << r.sim_time_s << "," << r.coverage << "," << r.explored_volume_m3 << "," << r.path_length_m << ","
-          << r.waypoints << "," << r.frontiers << "\n";
-  }
-  report::LinePlot plot;
-  plot.title = world.name + ": coverage over time (dense)";
-  plot.x_label = "sim time [s]";
-  plot.y_label = "coverage [%]";
-  plot.y_range = report::AxisRange{0.0, 100.0};
-  report::Series cov;
-  cov.name = "dense";
-  for (const explore::ProgressRow& r : rec.progress) {
-    cov.x.push_back(r.sim_time_s);
-    cov.y.push_back(100.0 * r.coverage);
-  }
-  if (cov.x.size() < 2) {
-    cov.x.push_back(rec.sim_time_s + 1.0);
-    cov.y.push_back(100.0 * rec.coverage);
-  }
-  plot.series.push_back(cov);
-  if (Status s = report::plotSeries(plot, dir + "/coverage.png"); !s) return s;
-
+  if (Status s = explore::writeCommonRunFiles(dir, report, rec, world.name, "dense"); !s) return s;
   report::TopDownMap map;
   map.title = world.name + ": dense (" + std::to_string(explorer.targets().size()) + " viewpoints flown to, coverage " +
               std::to_string(static_cast<int>(std::lround(100.0 * rec.coverage))) + "%)";
   map.bounds =
       report::Bounds2{{world.bounds.min.x(), world.bounds.min.y()}, {world.bounds.max.x(), world.bounds.max.y()}};
-  report::OccupancySlice s;
-  s.resolution_m = gt.resolution();
-  s.origin = {world.bounds.min.x(), world.bounds.min.y()};
-  s.width = static_cast<int>(std::ceil((world.bounds.max.x() - world.bounds.min.x()) / s.resolution_m));
-  s.height = static_cast<int>(std::ceil((world.bounds.max.y() - world.bounds.min.y()) / s.resolution_m));
-  s.cells.assign(static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height), report::cell::kUnknown);
-  for (int iy = 0; iy < s.height; ++iy)
-    for (int ix = 0; ix < s.width; ++ix) {
-      const Vec3 p(s.origin.x + (ix + 0.5) * s.resolution_m, s.origin.y + (iy + 0.5) * s.resolution_m, world.start.z());
-      const sim::Cell c = gt.cellOf(p);
-      std::uint8_t v = report::cell::kUnknown;
-      if (gt.occupied(c))
-        v = report::cell::kOccupied;
-      else if (gt.inGrid(c) && tracker.observed().test(gt.index(c)))
-        v = report::cell::kObserved;
-      s.cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(ix)] = v;
-    }
-  map.raster = std::move(s);
+  map.raster = explore::sliceAt(gt, tracker, world, world.start.z());
   for (const Vec3& p : rec.flown) map.trajectory.push_back(xy(p));
   for (const Vec3& p : explorer.targets()) map.waypoints.push_back(xy(p));
   map.start = xy(world.start);

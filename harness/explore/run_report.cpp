@@ -89,6 +89,7 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
 
 namespace {
 report::Point2 xy(const Vec3& p) { return {p.x(), p.y()}; }
+}  // namespace
 
 report::OccupancySlice sliceAt(const sim::GroundTruth& gt, const sim::CoverageTracker& tracker, const sim::World& w,
                                double z) {
@@ -109,11 +110,9 @@ report::OccupancySlice sliceAt(const sim::GroundTruth& gt, const sim::CoverageTr
     }
   return s;
 }
-}  // namespace
 
-Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const RunRecord& rec,
-                     const sim::World& world, const sim::GroundTruth& gt, const sim::CoverageTracker& tracker,
-                     const planner::Explorer& explorer) {
+Status writeCommonRunFiles(const std::string& dir, const nlohmann::json& report, const RunRecord& rec,
+                           const std::string& world_name, const std::string& method) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error{"cannot create the output directory: " + ec.message(), dir};
@@ -131,12 +130,12 @@ Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const
           << r.waypoints << "," << r.frontiers << "\n";
   }
   report::LinePlot plot;
-  plot.title = world.name + ": coverage over time (" + explorer.name() + ")";
+  plot.title = world_name + ": coverage over time (" + method + ")";
   plot.x_label = "sim time [s]";
   plot.y_label = "coverage [%]";
   plot.y_range = report::AxisRange{0.0, 100.0};
   report::Series cov;
-  cov.name = explorer.name();
+  cov.name = method;
   for (const ProgressRow& r : rec.progress) {
     cov.x.push_back(r.sim_time_s);
     cov.y.push_back(100.0 * r.coverage);
@@ -146,8 +145,13 @@ Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const
     cov.y.push_back(100.0 * rec.coverage);
   }
   plot.series.push_back(cov);
-  if (Status s = report::plotSeries(plot, dir + "/coverage.png"); !s) return s;
+  return report::plotSeries(plot, dir + "/coverage.png");
+}
 
+Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const RunRecord& rec,
+                     const sim::World& world, const sim::GroundTruth& gt, const sim::CoverageTracker& tracker,
+                     const planner::Explorer& explorer) {
+  if (Status s = writeCommonRunFiles(dir, report, rec, world.name, explorer.name()); !s) return s;
   report::TopDownMap map;
   map.title = world.name + ": " + explorer.name() + " (" + std::to_string(explorer.graph().waypointCount()) +
               " waypoints, coverage " + std::to_string(static_cast<int>(std::lround(100.0 * rec.coverage))) + "%)";

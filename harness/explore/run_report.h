@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/explore/simulation.h"
+#include "harness/report/top_down_map.h"
 #include "harness/sim/coverage.h"
 #include "planner/explorer.h"
 
@@ -21,6 +22,15 @@ TimingSummary summarise(std::vector<double> values);
 /// The report.json object of a topological run (keys as issue 4 lists them).
 nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const RunRecord& rec,
                           const planner::Explorer& explorer);
+
+/// Writes report.json, progress.csv and coverage.png of a run of `method` into dir (created if missing): the
+/// files every method writes alike; each adds its own map.png.
+Status writeCommonRunFiles(const std::string& dir, const nlohmann::json& report, const RunRecord& rec,
+                           const std::string& world_name, const std::string& method);
+
+/// The ground truth's horizontal slice at height z over the world's bounds: occupied, observed by the run, unknown.
+report::OccupancySlice sliceAt(const sim::GroundTruth& gt, const sim::CoverageTracker& tracker, const sim::World& w,
+                               double z);
 
 /// Writes report.json, progress.csv, coverage.png and map.png into dir (created if missing).
 Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const RunRecord& rec,
