@@ -18,10 +18,12 @@ using namespace omnitopo::testing;
 
 namespace {
 
-// A descriptor that sees an obstacle 0.1 m away all round: no candidate, no line of sight. It makes visits
-// predictable for the model.
+// A descriptor that sees an obstacle 0.01 m away all round: no candidate, and no line of sight to any node at a
+// distance (positions lie on a 0.05 m lattice, so a distinct one is at least 0.05 m away). A node at the very same
+// place is still seen (a zero-length sight line is clear, VIS rule), so a visit joins exactly the nodes sitting where
+// it lands. It makes visits predictable for the model.
 Descriptor blindDescriptor(const GraphConfig& cfg) {
-  return Descriptor::fromRanges(std::vector<float>(static_cast<std::size_t>(cfg.descriptor.sectorCount()), 0.1f),
+  return Descriptor::fromRanges(std::vector<float>(static_cast<std::size_t>(cfg.descriptor.sectorCount()), 0.01f),
                                 static_cast<float>(cfg.descriptor.d_max))
       .value();
 }
@@ -48,6 +50,10 @@ struct Model {
     return out;
   }
   void join(std::uint32_t a, std::uint32_t b) { edges.insert({std::min(a, b), std::max(a, b)}); }
+  // RC_PRE and RC_ASSERT capture `a && b` as an expression and evaluate both sides, so a bounds check must not be
+  // written as the left operand of && inside them: it is one function here.
+  bool alive(std::uint32_t i) const { return i < nodes.size() && nodes[i].alive; }
+  bool alive(std::uint32_t i, NodeType type) const { return alive(i) && nodes[i].type == type; }
 };
 
 struct Sut {
@@ -101,7 +107,7 @@ struct AddFrontier : Cmd {
     parent = *rc::gen::elementOf(w);
   }
   void checkPreconditions(const Model& m) const override {
-    RC_PRE(parent < m.nodes.size() && m.nodes[parent].alive && m.nodes[parent].type == NodeType::Waypoint);
+    RC_PRE(m.alive(parent, NodeType::Waypoint));
   }
   void apply(Model& m) const override {
     m.nodes.push_back({NodeType::Frontier, p, true});
@@ -128,7 +134,8 @@ struct Connect : Cmd {
   }
   bool valid(const Model& m) const { return a != b && m.edges.count({std::min(a, b), std::max(a, b)}) == 0; }
   void checkPreconditions(const Model& m) const override {
-    RC_PRE(a < m.nodes.size() && b < m.nodes.size() && m.nodes[a].alive && m.nodes[b].alive);
+    RC_PRE(m.alive(a));
+    RC_PRE(m.alive(b));
   }
   void apply(Model& m) const override {
     if (valid(m)) m.join(a, b);
@@ -152,7 +159,7 @@ struct Remove : Cmd {
     RC_PRE(!l.empty());
     id = *rc::gen::elementOf(l);
   }
-  void checkPreconditions(const Model& m) const override { RC_PRE(id < m.nodes.size() && m.nodes[id].alive); }
+  void checkPreconditions(const Model& m) const override { RC_PRE(m.alive(id)); }
   void apply(Model& m) const override {
     if (m.nodes[id].type != NodeType::Frontier) return;
     m.nodes[id].alive = false;
@@ -181,11 +188,13 @@ struct Visit : Cmd {
     id = *rc::gen::elementOf(l);
     p = m.nodes[id].position + Vec3(*rc::gen::inRange(-3, 4) * 0.1, *rc::gen::inRange(-3, 4) * 0.1, 0.0);
   }
-  void checkPreconditions(const Model& m) const override { RC_PRE(id < m.nodes.size() && m.nodes[id].alive); }
+  void checkPreconditions(const Model& m) const override { RC_PRE(m.alive(id)); }
   void apply(Model& m) const override {
     if (m.nodes[id].type != NodeType::Frontier) return;
     m.nodes[id].type = NodeType::Waypoint;
     m.nodes[id].position = p;
+    for (std::uint32_t j : m.live())
+      if (j != id && m.nodes[j].position == p) m.join(id, j);
   }
   void run(const Model& m, Sut& s) const override {
     const TopoGraph before = s.graph;
