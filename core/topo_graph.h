@@ -10,6 +10,7 @@
 #include "core/descriptor.h"
 #include "core/frontier.h"
 #include "core/node_id.h"
+#include "core/packed_descriptor.h"
 #include "core/spatial_hash.h"
 #include "core/visibility.h"
 
@@ -30,7 +31,7 @@ struct Node {
   NodeId id;
   NodeType type = NodeType::Frontier;
   Vec3 position_W = Vec3::Zero();
-  Descriptor descriptor;              ///< n sectors for a waypoint, empty for a frontier (GRAPH-4)
+  PackedDescriptor descriptor;        ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, GRAPH-13)
   std::vector<Edge> adjacent;         ///< N_adj and C_adj, ascending by id
   std::vector<NodeId> frontier_adjacent;  ///< N^f_adj = adjacent ∩ FRONTIER, ascending (GRAPH-3)
   NodeId parent;                      ///< the waypoint that created this node; invalid for the start
