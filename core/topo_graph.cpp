@@ -76,6 +76,8 @@ NodeId TopoGraph::newNode(NodeType type, const Vec3& p, NodeId parent) {
   n.type = type;
   n.position_W = p;
   n.parent = parent;
+  // Grow the node table by a quarter rather than the library's doubling: its slack counts as graph memory.
+  if (nodes_.size() == nodes_.capacity()) nodes_.reserve(nodes_.size() + nodes_.size() / 4 + 16);
   nodes_.push_back(std::move(n));
   alive_.push_back(true);
   index_.insert(id, p);
