@@ -57,9 +57,7 @@ LocalGrid::LocalGrid(const LocalGridConfig& cfg)
       cap_xy_(static_cast<int>(std::ceil(cfg.size_xy / cfg.resolution - 1e-9))),
       cap_z_(static_cast<int>(std::ceil(cfg.size_z / cfg.resolution - 1e-9))) {
   const std::size_t cells = static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_;
-  count_.assign(cells, 0);
-  occupied_.assign(cells, 0);
-  dist2_.assign(cells, static_cast<float>(kInf));
+  cells_.assign(cells, kNone);
   blocks_.assign(static_cast<std::size_t>(blocksXY()) * blocksXY() * ((cap_z_ + kBlock - 1) / kBlock), 0);
   const std::size_t line = static_cast<std::size_t>(std::max(cap_xy_, cap_z_)) + 1;
   line_f_.assign(2 * line, 0.0);
@@ -73,7 +71,7 @@ Result<LocalGrid> LocalGrid::create(const LocalGridConfig& cfg) {
 }
 
 std::size_t LocalGrid::bytes() const {
-  return count_.capacity() + occupied_.capacity() + blocks_.capacity() + dist2_.capacity() * sizeof(float) +
+  return cells_.capacity() * sizeof(std::uint16_t) + blocks_.capacity() +
          (line_f_.capacity() + line_z_.capacity()) * sizeof(double) + line_v_.capacity() * sizeof(int);
 }
 
@@ -103,8 +101,7 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   const double margin = cfg_.vehicle_radius + r;
   window_ = Eigen::AlignedBox3d(lo + Vec3::Constant(margin), hi - Vec3::Constant(margin));
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
-  std::fill(count_.begin(), count_.begin() + cells, 0);
-  std::fill(occupied_.begin(), occupied_.begin() + cells, 0);
+  std::fill(cells_.begin(), cells_.begin() + cells, 0);
   std::fill(blocks_.begin(), blocks_.end(), 0);
   stats_ = LocalGridStats{};
   // Straight to cell coordinates: g = (R p_B + c - origin) / r.
@@ -122,20 +119,20 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
     }
     ++stats_.points_used;
     // Truncation is the floor here: every coordinate is ≥ 0.
-    unsigned char& n = count_[index(static_cast<int>(g.x()), static_cast<int>(g.y()), static_cast<int>(g.z()))];
-    n = n == 255 ? n : static_cast<unsigned char>(n + 1);
+    std::uint16_t& n = cells_[index(static_cast<int>(g.x()), static_cast<int>(g.y()), static_cast<int>(g.z()))];
+    n = n == kCountMax ? n : static_cast<std::uint16_t>(n + 1);
   }
   // A cell is an obstacle when its 3 x 3 x 3 neighbourhood holds min_support points: a lone outlier is not.
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j) {
       const std::size_t row = index(0, j, k);
       for (int i = 0; i < nx_; ++i) {
-        if (count_[row + i] == 0) continue;
+        if (cells_[row + i] == 0) continue;
         int support = 0;
         for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
           for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj) {
-            const unsigned char* near = &count_[index(0, dj, dk)];
-            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di];
+            const std::uint16_t* near = &cells_[index(0, dj, dk)];
+            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di] & kCountMax;
           }
         // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as
         // 1/r²): the support needed grows the same way.
@@ -145,11 +142,13 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
           ++stats_.cells_unsupported;
           continue;
         }
-        occupied_[row + i] = 1;
+        cells_[row + i] |= kMarked;
         blocks_[blockIndex(i / kBlock, j / kBlock, k / kBlock)] = 1;
         ++stats_.occupied_cells;
       }
     }
+  // Counts are not needed any more: marked cells become 0 (occupied), all others kNone (free, no distance yet).
+  for (std::size_t n = 0; n < cells; ++n) cells_[n] = (cells_[n] & kMarked) ? 0 : kNone;
   field_ready_ = false;
 #ifdef OMNITOPO_CHECKED
   checkInvariants();
@@ -170,25 +169,28 @@ void LocalGrid::computeDistanceField(const Eigen::AlignedBox3d& region_W) {
                         n[d] - 1);
   }
   field_ready_ = true;
-  // x: along each line the distance to the nearest occupied cell of that line, in two sweeps.
+  double* f = line_f_.data();
+  double* out = f + line_f_.size() / 2;
+  auto store = [](double d2) {
+    return d2 >= 0.5 * kInf ? kNone : static_cast<std::uint16_t>(std::min<double>(d2, kFar));
+  };
+  // x: along each line the distance to the nearest occupied cell of that line, in two sweeps (the forward one
+  // into scratch: the line's words still say which cells are occupied).
   for (int k = lo_[2]; k <= hi_[2]; ++k)
     for (int j = lo_[1]; j <= hi_[1]; ++j) {
-      float* line = &dist2_[index(0, j, k)];
-      const unsigned char* occ = &occupied_[index(0, j, k)];
+      std::uint16_t* line = &cells_[index(0, j, k)];
       double d = kInf;
       for (int i = lo_[0]; i <= hi_[0]; ++i) {
-        d = occ[i] ? 0.0 : d + 1.0;
-        line[i] = static_cast<float>(d);
+        d = line[i] == 0 ? 0.0 : d + 1.0;
+        f[i - lo_[0]] = d;
       }
       d = kInf;
       for (int i = hi_[0]; i >= lo_[0]; --i) {
-        d = occ[i] ? 0.0 : d + 1.0;
-        const double best = std::min<double>(line[i], d);
-        line[i] = static_cast<float>(best >= 0.5 * kInf ? kInf : best * best);
+        d = f[i - lo_[0]] == 0.0 ? 0.0 : d + 1.0;
+        const double best = std::min(f[i - lo_[0]], d);
+        line[i] = store(best * best);
       }
     }
-  double* f = line_f_.data();
-  double* out = f + line_f_.size() / 2;
   // y, then z: the lower envelope over the previous pass's squared distances; lines with nothing stay empty.
   auto pass = [&](int axis, int axis_a, int axis_b, auto at) {
     const int len = hi_[axis] - lo_[axis] + 1;
@@ -196,12 +198,13 @@ void LocalGrid::computeDistanceField(const Eigen::AlignedBox3d& region_W) {
       for (int a = lo_[axis_a]; a <= hi_[axis_a]; ++a) {
         bool any = false;
         for (int q = 0; q < len; ++q) {
-          f[q] = dist2_[at(lo_[axis] + q, a, b)];
-          any |= f[q] < 0.5 * kInf;
+          const std::uint16_t v = cells_[at(lo_[axis] + q, a, b)];
+          f[q] = v == kNone ? kInf : v;
+          any |= v != kNone;
         }
         if (!any) continue;
         transform1d(f, len, line_z_.data(), line_v_.data(), out);
-        for (int q = 0; q < len; ++q) dist2_[at(lo_[axis] + q, a, b)] = static_cast<float>(std::min(out[q], kInf));
+        for (int q = 0; q < len; ++q) cells_[at(lo_[axis] + q, a, b)] = store(out[q]);
       }
   };
   pass(1, 0, 2, [&](int q, int a, int b) { return index(a, q, b); });
@@ -212,7 +215,9 @@ void LocalGrid::computeDistanceField(const Eigen::AlignedBox3d& region_W) {
 }
 
 double LocalGrid::dist2At(int i, int j, int k) const {
-  return dist2_[index(std::clamp(i, lo_[0], hi_[0]), std::clamp(j, lo_[1], hi_[1]), std::clamp(k, lo_[2], hi_[2]))];
+  const std::uint16_t v =
+      cells_[index(std::clamp(i, lo_[0], hi_[0]), std::clamp(j, lo_[1], hi_[1]), std::clamp(k, lo_[2], hi_[2]))];
+  return v == kNone ? kInf : v;
 }
 
 double LocalGrid::clearance(const Vec3& p_W, Vec3* grad_W) const {
@@ -269,7 +274,7 @@ double LocalGrid::clearanceBound(const Vec3& p_W) const {
         for (int k = std::max(lo[2], kb * kBlock); k <= std::min(hi[2], kb * kBlock + kBlock - 1); ++k)
           for (int j = std::max(lo[1], jb * kBlock); j <= std::min(hi[1], jb * kBlock + kBlock - 1); ++j)
             for (int i = std::max(lo[0], ib * kBlock); i <= std::min(hi[0], ib * kBlock + kBlock - 1); ++i)
-              if (occupied_[index(i, j, k)]) best2 = std::min(best2, (centre(i, j, k) - p_W).squaredNorm());
+              if (occupied(index(i, j, k))) best2 = std::min(best2, (centre(i, j, k) - p_W).squaredNorm());
       }
   return std::sqrt(best2) - 0.5 * std::sqrt(3.0) * r;
 }
@@ -283,24 +288,34 @@ std::optional<Vec3> LocalGrid::nearestOccupiedBruteForce(const Vec3& p_W) const 
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i)
-        if (occupied_[index(i, j, k)] && (!best || (centre(i, j, k) - p_W).norm() < (*best - p_W).norm()))
+        if (occupied(index(i, j, k)) && (!best || (centre(i, j, k) - p_W).norm() < (*best - p_W).norm()))
           best = centre(i, j, k);
   return best;
 }
 
 void LocalGrid::checkInvariants() const {
   OMNITOPO_INVARIANT("LOCAL-1", nx_ >= 1 && ny_ >= 1 && nz_ >= 1 && nx_ <= cap_xy_ && ny_ <= cap_xy_ && nz_ <= cap_z_);
-  OMNITOPO_INVARIANT("LOCAL-1", occupied_.size() == static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_);
-  std::size_t occupied = 0;
+  OMNITOPO_INVARIANT("LOCAL-1", cells_.size() == static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_);
+  std::size_t occupied_cells = 0;
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i) {
         const std::size_t n = index(i, j, k);
-        occupied += occupied_[n];
+        occupied_cells += occupied(n) ? 1 : 0;
         const bool in_field = i >= lo_[0] && i <= hi_[0] && j >= lo_[1] && j <= hi_[1] && k >= lo_[2] && k <= hi_[2];
-        OMNITOPO_INVARIANT("LOCAL-2", !field_ready_ || !in_field || (occupied_[n] != 0) == (dist2_[n] == 0.0f));
+        if (!field_ready_ || !in_field || occupied(n)) continue;
+        // In the field a free cell with an occupied face neighbour is one cell from it.
+        bool touches = false;
+        const int c[3] = {i, j, k};
+        for (int d = 0; d < 3 && !touches; ++d)
+          for (int s : {-1, 1}) {
+            int q[3] = {c[0], c[1], c[2]};
+            q[d] += s;
+            if (q[d] >= lo_[d] && q[d] <= hi_[d] && occupied(index(q[0], q[1], q[2]))) touches = true;
+          }
+        OMNITOPO_INVARIANT("LOCAL-2", !touches || cells_[n] == 1);
       }
-  OMNITOPO_INVARIANT("LOCAL-1", occupied == stats_.occupied_cells);
+  OMNITOPO_INVARIANT("LOCAL-1", occupied_cells == stats_.occupied_cells);
 }
 
 }  // namespace omnitopo::planner

@@ -12,6 +12,7 @@
 // space outside the window is not known at all, so nothing may leave it (queries outside return a negative clearance).
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -103,12 +104,17 @@ class LocalGrid : public trajopt::ClearanceField {
   int nx_ = 0, ny_ = 0, nz_ = 0;  // cells in use
   Vec3 origin_ = Vec3::Zero();    // corner of cell (0, 0, 0)
   Eigen::AlignedBox3d window_;
-  std::vector<unsigned char> count_;  // points per cell (saturating)
-  std::vector<unsigned char> occupied_;
+  // One 16-bit word per cell holds everything: while build() counts, the points in the cell (and kMarked once the
+  // cell is found an obstacle); after build(), 0 for an occupied cell and kNone for a free one; after
+  // computeDistanceField(), in its region, the squared distance in cells² to the nearest occupied centre (exact
+  // integers, saturating at kFar), kNone where no occupied cell is in reach. Occupied ⇔ 0 at every stage after
+  // build(). Two bytes a cell instead of six (a count, an occupancy flag and a float distance).
+  static constexpr std::uint16_t kNone = 0xFFFF, kFar = 0xFFFE, kMarked = 0x8000, kCountMax = 255;
+  bool occupied(std::size_t n) const { return cells_[n] == 0; }
+  std::vector<std::uint16_t> cells_;
   std::vector<unsigned char> blocks_;  // per 4x4x4 block: any cell occupied
   bool field_ready_ = false;
   int lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};  // cells of the distance field, inclusive
-  std::vector<float> dist2_;                   // squared distance to the nearest occupied centre, cells²
   std::vector<double> line_f_, line_z_;        // 1-D transform scratch
   std::vector<int> line_v_;
   LocalGridStats stats_;

@@ -66,6 +66,31 @@ RC_GTEST_PROP(LocalGrid, distanceFieldIsExactAtCellCentres, ()) {
 }
 
 // spec: LOCAL-2
+TEST(LocalGrid, distanceFieldSaturatesBeyondItsSixteenBitRange) {
+  // 1 cm cells over 3.2 m: 320 cells on a side, so the far corner is more than 255 cells (65534 cells²) away.
+  LocalGridConfig cfg;
+  cfg.size_xy = 3.2;
+  cfg.size_z = 0.05;
+  cfg.resolution = 0.01;
+  cfg.vehicle_radius = 0.0;
+  cfg.min_support = 1;
+  cfg.near_support_m2 = 0.0;
+  LocalGrid grid = LocalGrid::create(cfg).value();
+  const std::size_t cells = 320u * 320u * 5u;
+  EXPECT_GE(grid.bytes(), 2 * cells);  // two bytes a cell, plus blocks and line scratch
+  EXPECT_LT(grid.bytes(), 2 * cells + cells / 32 + 10000);
+  const Vec3 corner(-1.595, -1.595, 0.005);  // the centre of cell (0, 0, 3)
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), {corner})).ok());
+  ASSERT_EQ(grid.stats().occupied_cells, 1u);
+  grid.computeDistanceField();
+  const double h = cfg.resolution, half_diagonal = 0.5 * std::sqrt(3.0) * h;
+  const auto distance = [&](const Vec3& c) { return grid.clearance(c, nullptr) + half_diagonal; };
+  EXPECT_NEAR(distance(corner + Vec3(2.0, 0.0, 0.0)), 2.0, 1e-6);                     // 200 cells: exact
+  EXPECT_NEAR(distance(corner + Vec3(1.5, 1.5, 0.0)), std::hypot(1.5, 1.5), 1e-6);    // 212 cells: exact
+  EXPECT_NEAR(distance(corner + Vec3(3.0, 3.0, 0.0)), std::sqrt(65534.0) * h, 1e-6);  // 424 cells: saturated
+}
+
+// spec: LOCAL-2
 RC_GTEST_PROP(LocalGrid, clearanceBoundNeverExceedsTheDistanceToAnyPoint, ()) {
   LocalGrid grid = makeGrid();
   const auto pts = *genPoints(40);
