@@ -121,7 +121,7 @@ Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor
   start_ = id;
   VisitReport report;
   report.waypoint = id;
-  grow(nodes_[id.value], D, report);
+  grow(nodes_[id.value], report);
   last_waypoint_ = id;
   afterMutation();
   return report;
@@ -151,7 +151,7 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
 
   VisitReport report;
   report.waypoint = id;
-  grow(*n, D, report);
+  grow(*n, report);
   last_waypoint_ = id;
   afterMutation();
   return report;
@@ -169,8 +169,10 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   return false;
 }
 
-void TopoGraph::grow(Node& waypoint_ref, const Descriptor& D, VisitReport& report) {
+void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   const NodeId wid = waypoint_ref.id;
+  // Every decision below reads the descriptor as stored (GRAPH-13), as later redundancy checks will.
+  const Descriptor D = waypoint_ref.descriptor.unpack();
   std::optional<double> prev_heading;
   if (last_waypoint_.valid() && last_waypoint_ != wid) {
     const Vec3 d = nodes_[last_waypoint_.value].position_W - waypoint_ref.position_W;
@@ -218,8 +220,9 @@ void TopoGraph::grow(Node& waypoint_ref, const Descriptor& D, VisitReport& repor
   }
   for (NodeId other : report.connected) {
     const Node& w2 = nodes_[wid.value];
-    OMNITOPO_ENSURES("GRAPH-12", sightLine(D, geometry_, w2.position_W, nodes_[other.value].position_W,
-                                           cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
+    OMNITOPO_ENSURES("GRAPH-12",
+                     sightLine(w2.descriptor.unpack(), geometry_, w2.position_W, nodes_[other.value].position_W,
+                               cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
     OMNITOPO_ENSURES("GRAPH-12", distance(w2.position_W, nodes_[other.value].position_W) < cfg_.descriptor.d_max);
   }
 #endif

@@ -31,10 +31,10 @@ struct Node {
   NodeId id;
   NodeType type = NodeType::Frontier;
   Vec3 position_W = Vec3::Zero();
-  PackedDescriptor descriptor;            ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, GRAPH-13)
-  std::vector<Edge> adjacent;             ///< N_adj and C_adj, ascending by id
+  PackedDescriptor descriptor;        ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, GRAPH-13)
+  std::vector<Edge> adjacent;         ///< N_adj and C_adj, ascending by id
   std::vector<NodeId> frontier_adjacent;  ///< N^f_adj = adjacent ∩ FRONTIER, ascending (GRAPH-3)
-  NodeId parent;                          ///< the waypoint that created this node; invalid for the start
+  NodeId parent;                      ///< the waypoint that created this node; invalid for the start
   bool operator==(const Node&) const = default;
 };
 
@@ -55,7 +55,7 @@ struct GraphConfig {
   /// The redundancy filter asks waypoints within this distance (metres, ≤ d_max; 0 means d_max, the paper's).
   /// Nearer waypoints see more reliably, and a room glimpsed through a door from afar keeps its frontier.
   double redundancy_range = 0.0;
-  std::optional<Box> bounds;  ///< exploration box: candidates outside it are dropped
+  std::optional<Box> bounds;      ///< exploration box: candidates outside it are dropped
 
   /// The paper read literally: minimum depth per sector, window visibility (Δθ = 10°), heading filter,
   /// midpoints, no merging or spacing.
@@ -66,12 +66,12 @@ struct GraphConfig {
 /// What one visit did.
 struct VisitReport {
   NodeId waypoint;
-  CandidateSet candidates;           ///< as generated from the descriptor, with their drop counts
-  std::size_t dropped_bounds = 0;    ///< outside the exploration box
-  std::size_t dropped_spacing = 0;   ///< within min_node_spacing of a node
-  std::size_t dropped_observed = 0;  ///< already observed by a historical waypoint
-  std::vector<NodeId> added;         ///< the new frontier nodes
-  std::vector<NodeId> connected;     ///< nodes joined to the waypoint by the connectivity update
+  CandidateSet candidates;            ///< as generated from the descriptor, with their drop counts
+  std::size_t dropped_bounds = 0;     ///< outside the exploration box
+  std::size_t dropped_spacing = 0;    ///< within min_node_spacing of a node
+  std::size_t dropped_observed = 0;   ///< already observed by a historical waypoint
+  std::vector<NodeId> added;          ///< the new frontier nodes
+  std::vector<NodeId> connected;      ///< nodes joined to the waypoint by the connectivity update
 };
 
 /// The verdict of node correction on a target.
@@ -142,7 +142,7 @@ class TopoGraph {
   NodeId newNode(NodeType type, const Vec3& p, NodeId parent);
   void addEdge(NodeId a, NodeId b);
   void refreshEdgeCosts(Node& n);
-  void grow(Node& waypoint, const Descriptor& D, VisitReport& report);
+  void grow(Node& waypoint, VisitReport& report);
   void afterMutation() const;
   // GRAPH-10: the counts an error path must leave as they were.
   struct Shape {
@@ -155,7 +155,7 @@ class TopoGraph {
 
   GraphConfig cfg_;
   SectorGeometry geometry_;
-  std::vector<Node> nodes_;  // indexed by id; removed nodes stay as tombstones (alive_ false)
+  std::vector<Node> nodes_;   // indexed by id; removed nodes stay as tombstones (alive_ false)
   std::vector<bool> alive_;
   SpatialHash index_;
   NodeId start_, last_waypoint_;

@@ -1,5 +1,5 @@
 // The graph's stored descriptors (spec/core.md GRAPH-13): rounded down to a byte per sector, never more free space
-// than the frame showed.
+// than the frame showed, and what the graph reads.
 
 #include <cmath>
 #include <vector>
@@ -77,7 +77,7 @@ RC_GTEST_PROP(PackedDescriptor, aSightLineClearInTheStoredViewIsClearInTheFrames
 }
 
 // spec: GRAPH-13
-TEST(PackedDescriptor, theGraphStoresTheRoundedDescriptor) {
+TEST(PackedDescriptor, theGraphStoresAndReadsTheRoundedDescriptor) {
   GraphConfig cfg;
   TopoGraph g = TopoGraph::create(cfg).value();
   const int n = cfg.descriptor.sectorCount();

@@ -106,7 +106,9 @@ struct AddFrontier : Cmd {
     RC_PRE(!w.empty());
     parent = *rc::gen::elementOf(w);
   }
-  void checkPreconditions(const Model& m) const override { RC_PRE(m.alive(parent, NodeType::Waypoint)); }
+  void checkPreconditions(const Model& m) const override {
+    RC_PRE(m.alive(parent, NodeType::Waypoint));
+  }
   void apply(Model& m) const override {
     m.nodes.push_back({NodeType::Frontier, p, true});
     m.join(parent, static_cast<std::uint32_t>(m.nodes.size() - 1));
@@ -237,9 +239,9 @@ struct BadInput : Cmd {
 RC_GTEST_PROP(TopoGraph, randomOperationSequencesKeepInvariantsAndMatchModel, ()) {
   Model m;
   Sut s;
-  rc::state::check(
-      m, s,
-      rc::state::gen::execOneOfWithArgs<AddStart, AddFrontier, AddFrontier, Connect, Remove, Visit, Visit, BadInput>());
+  rc::state::check(m, s,
+                   rc::state::gen::execOneOfWithArgs<AddStart, AddFrontier, AddFrontier, Connect, Remove, Visit, Visit,
+                                                     BadInput>());
 }
 
 namespace {
@@ -253,11 +255,9 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
     const Vec3 p = g.find(f)->position_W;
     std::set<std::pair<std::uint32_t, std::uint32_t>> edges_before;
     for (NodeId id : g.nodeIds())
-      for (const Edge& e : g.find(id)->adjacent)
-        edges_before.insert({std::min(id.value, e.to.value), std::max(id.value, e.to.value)});
+      for (const Edge& e : g.find(id)->adjacent) edges_before.insert({std::min(id.value, e.to.value), std::max(id.value, e.to.value)});
     const auto old_ids = g.nodeIds();
-    const Descriptor D = scene.descriptorAt(p.x(), p.y(), cfg.descriptor);
-    const auto r = g.visit(f, p, D);
+    const auto r = g.visit(f, p, scene.descriptorAt(p.x(), p.y(), cfg.descriptor));
     RC_ASSERT(r.ok());
     const VisitReport& v = r.value();
     g.checkInvariants();
@@ -272,7 +272,7 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
     }
     for (NodeId c : v.connected) {  // GRAPH-12
       const Node& w = *g.find(f);
-      RC_ASSERT(sightLine(D, g.geometry(), w.position_W, g.find(c)->position_W, cfg.descriptor.height,
+      RC_ASSERT(sightLine(w.descriptor.unpack(), g.geometry(), w.position_W, g.find(c)->position_W, cfg.descriptor.height,
                           cfg.visibility) == Sight::Clear);
     }
     // Nothing else changed: edges = before ∪ new frontier edges ∪ connected.
