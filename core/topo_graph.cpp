@@ -30,8 +30,8 @@ Status GraphConfig::validate() const {
   if (!std::isfinite(redundancy_range) || redundancy_range < 0.0 || redundancy_range > descriptor.d_max)
     return Error{"must be in [0, d_max] metres (0: d_max), got " + std::to_string(redundancy_range),
                  "graph.redundancy_range"};
-  if (bounds &&
-      (!bounds->min.allFinite() || !bounds->max.allFinite() || !(bounds->min.array() < bounds->max.array()).all()))
+  if (bounds && (!bounds->min.allFinite() || !bounds->max.allFinite() ||
+                 !(bounds->min.array() < bounds->max.array()).all()))
     return Error{"min must be finite and below max on every axis", "graph.bounds"};
   return Ok{};
 }
@@ -46,9 +46,9 @@ Result<TopoGraph> TopoGraph::create(const GraphConfig& cfg) {
 
 Status TopoGraph::checkDescriptor(const Descriptor& D, const char* where) const {
   if (D.size() != geometry_.size())
-    return Error{
-        "descriptor has " + std::to_string(D.size()) + " sectors, the graph needs " + std::to_string(geometry_.size()),
-        where};
+    return Error{"descriptor has " + std::to_string(D.size()) + " sectors, the graph needs " +
+                     std::to_string(geometry_.size()),
+                 where};
   if (D.dMax() != static_cast<float>(cfg_.descriptor.d_max))
     return Error{"descriptor d_max " + std::to_string(D.dMax()) + " differs from the graph's " +
                      std::to_string(cfg_.descriptor.d_max),
@@ -117,7 +117,7 @@ Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor
   if (Status s = checkPosition(position_W, "start"); !s) return refuse(before, s.error());
   if (Status s = checkDescriptor(D, "start"); !s) return refuse(before, s.error());
   const NodeId id = newNode(NodeType::Waypoint, position_W, NodeId{});
-  nodes_[id.value].descriptor = PackedDescriptor::pack(D);
+  nodes_[id.value].descriptor = D;
   start_ = id;
   VisitReport report;
   report.waypoint = id;
@@ -131,8 +131,7 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   const Shape before = shape();
   Node* n = live(id);
   if (!n) return refuse(before, Error{"no such node (never added, or removed)", idText(id)});
-  if (n->type != NodeType::Frontier)
-    return refuse(before, Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)});
+  if (n->type != NodeType::Frontier) return refuse(before, Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)});
   if (Status s = checkPosition(position_W, "visit position"); !s) return refuse(before, s.error());
   if (Status s = checkDescriptor(D, "visit descriptor"); !s) return refuse(before, s.error());
 
@@ -140,7 +139,7 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   n->position_W = position_W;
   index_.insert(id, position_W);
   n->type = NodeType::Waypoint;
-  n->descriptor = PackedDescriptor::pack(D);
+  n->descriptor = D;
   --frontiers_;
   ++waypoints_;
   for (const Edge& e : n->adjacent) {
@@ -162,7 +161,7 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   for (NodeId h : index_.within(p, range, [&](NodeId i) { return nodes_[i.value].position_W; })) {
     const Node& hn = nodes_[h.value];
     if (h == except || hn.type != NodeType::Waypoint) continue;
-    if (sightLine(hn.descriptor.unpack(), geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) ==
+    if (sightLine(hn.descriptor, geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) ==
         Sight::Clear)
       return true;
   }
@@ -171,15 +170,13 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
 
 void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   const NodeId wid = waypoint_ref.id;
-  // Every decision below reads the descriptor as stored (GRAPH-13), as later redundancy checks will.
-  const Descriptor D = waypoint_ref.descriptor.unpack();
   std::optional<double> prev_heading;
   if (last_waypoint_.valid() && last_waypoint_ != wid) {
     const Vec3 d = nodes_[last_waypoint_.value].position_W - waypoint_ref.position_W;
     if (d.head<2>().norm() > 0.0) prev_heading = std::atan2(d.y(), d.x());
   }
-  report.candidates = frontierCandidates(D, geometry_, waypoint_ref.position_W, prev_heading, cfg_.descriptor.height,
-                                         cfg_.frontier, cfg_.visibility);
+  report.candidates = frontierCandidates(waypoint_ref.descriptor, geometry_, waypoint_ref.position_W, prev_heading,
+                                         cfg_.descriptor.height, cfg_.frontier, cfg_.visibility);
   auto positionOf = [&](NodeId i) { return nodes_[i.value].position_W; };
   for (const Candidate& c : report.candidates.candidates) {
     if (cfg_.bounds && !cfg_.bounds->contains(c.position_W)) {
@@ -207,8 +204,8 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
     if (std::binary_search(adj.begin(), adj.end(), Edge{other, 0.0},
                            [](const Edge& a, const Edge& b) { return a.to < b.to; }))
       continue;
-    if (sightLine(D, geometry_, origin, nodes_[other.value].position_W, cfg_.descriptor.height, cfg_.visibility) ==
-        Sight::Clear) {
+    if (sightLine(nodes_[wid.value].descriptor, geometry_, origin, nodes_[other.value].position_W,
+                  cfg_.descriptor.height, cfg_.visibility) == Sight::Clear) {
       addEdge(wid, other);
       report.connected.push_back(other);
     }
@@ -220,9 +217,8 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   }
   for (NodeId other : report.connected) {
     const Node& w2 = nodes_[wid.value];
-    OMNITOPO_ENSURES("GRAPH-12",
-                     sightLine(w2.descriptor.unpack(), geometry_, w2.position_W, nodes_[other.value].position_W,
-                               cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
+    OMNITOPO_ENSURES("GRAPH-12", sightLine(w2.descriptor, geometry_, w2.position_W, nodes_[other.value].position_W,
+                                           cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
     OMNITOPO_ENSURES("GRAPH-12", distance(w2.position_W, nodes_[other.value].position_W) < cfg_.descriptor.d_max);
   }
 #endif
@@ -261,9 +257,9 @@ Status TopoGraph::removeFrontier(NodeId id) {
   if (n->type != NodeType::Frontier) return refuse(before, Error{"only FRONTIER nodes can be removed", idText(id)});
   for (const Edge& e : n->adjacent) {
     Node& other = nodes_[e.to.value];
-    other.adjacent.erase(
-        std::remove_if(other.adjacent.begin(), other.adjacent.end(), [&](const Edge& x) { return x.to == id; }),
-        other.adjacent.end());
+    other.adjacent.erase(std::remove_if(other.adjacent.begin(), other.adjacent.end(),
+                                        [&](const Edge& x) { return x.to == id; }),
+                         other.adjacent.end());
     other.frontier_adjacent.erase(std::remove(other.frontier_adjacent.begin(), other.frontier_adjacent.end(), id),
                                   other.frontier_adjacent.end());
     --edges_;
@@ -288,10 +284,10 @@ Result<TargetCheck> TopoGraph::checkTarget(NodeId target, const Vec3& position_W
   const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, thin);
   // An invalid target has a real return nearer than the target plus the check's half-width.
   const double r = (t->position_W - position_W).head<2>().norm();
-  OMNITOPO_ENSURES("VIS-4",
-                   sight != Sight::BlockedByObstacle || std::any_of(D.ranges().begin(), D.ranges().end(), [&](float d) {
-                     return d < D.dMax() && d < r + thin.corridor_half_width + 1e-9;
-                   }));
+  OMNITOPO_ENSURES("VIS-4", sight != Sight::BlockedByObstacle ||
+                                std::any_of(D.ranges().begin(), D.ranges().end(), [&](float d) {
+                                  return d < D.dMax() && d < r + thin.corridor_half_width + 1e-9;
+                                }));
   return sight == Sight::BlockedByObstacle ? TargetCheck::Invalid : TargetCheck::Valid;
 }
 
@@ -321,10 +317,11 @@ std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
 }
 
 std::size_t TopoGraph::bytes() const {
-  std::size_t b =
-      sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() + geometry_.bytes();
+  std::size_t b = sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() +
+                  geometry_.bytes();
   for (const Node& n : nodes_)
-    b += n.adjacent.capacity() * sizeof(Edge) + n.frontier_adjacent.capacity() * sizeof(NodeId) + n.descriptor.bytes();
+    b += n.adjacent.capacity() * sizeof(Edge) + n.frontier_adjacent.capacity() * sizeof(NodeId) +
+         n.descriptor.bytes();
   return b;
 }
 
@@ -364,7 +361,8 @@ void TopoGraph::checkInvariants() const {
     OMNITOPO_INVARIANT("GRAPH-7", index_.containsAt(n.id, n.position_W));
     if (n.type == NodeType::Waypoint)
       OMNITOPO_INVARIANT("GRAPH-4", n.descriptor.size() == geometry_.size() &&
-                                        n.descriptor.dMax() == static_cast<float>(cfg_.descriptor.d_max));
+                                        n.descriptor.dMax() == static_cast<float>(cfg_.descriptor.d_max) &&
+                                        n.descriptor.entriesInRange());
     else
       OMNITOPO_INVARIANT("GRAPH-4", n.descriptor.empty());
     std::vector<NodeId> expected_frontiers;
@@ -374,8 +372,8 @@ void TopoGraph::checkInvariants() const {
       OMNITOPO_INVARIANT("GRAPH-1", k == 0 || n.adjacent[k - 1].to < e.to);
       const Node* other = find(e.to);
       OMNITOPO_INVARIANT("GRAPH-6", other != nullptr);
-      const auto back =
-          std::find_if(other->adjacent.begin(), other->adjacent.end(), [&](const Edge& x) { return x.to == n.id; });
+      const auto back = std::find_if(other->adjacent.begin(), other->adjacent.end(),
+                                     [&](const Edge& x) { return x.to == n.id; });
       OMNITOPO_INVARIANT("GRAPH-1", back != other->adjacent.end());
       OMNITOPO_INVARIANT("GRAPH-2", e.cost == distance(n.position_W, other->position_W) && back->cost == e.cost);
       if (other->type == NodeType::Frontier) expected_frontiers.push_back(e.to);

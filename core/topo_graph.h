@@ -10,7 +10,6 @@
 #include "core/descriptor.h"
 #include "core/frontier.h"
 #include "core/node_id.h"
-#include "core/packed_descriptor.h"
 #include "core/spatial_hash.h"
 #include "core/visibility.h"
 
@@ -31,7 +30,7 @@ struct Node {
   NodeId id;
   NodeType type = NodeType::Frontier;
   Vec3 position_W = Vec3::Zero();
-  PackedDescriptor descriptor;        ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, GRAPH-13)
+  Descriptor descriptor;              ///< n sectors for a waypoint, empty for a frontier (GRAPH-4)
   std::vector<Edge> adjacent;         ///< N_adj and C_adj, ascending by id
   std::vector<NodeId> frontier_adjacent;  ///< N^f_adj = adjacent ∩ FRONTIER, ascending (GRAPH-3)
   NodeId parent;                      ///< the waypoint that created this node; invalid for the start

@@ -272,7 +272,7 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
     }
     for (NodeId c : v.connected) {  // GRAPH-12
       const Node& w = *g.find(f);
-      RC_ASSERT(sightLine(w.descriptor.unpack(), g.geometry(), w.position_W, g.find(c)->position_W, cfg.descriptor.height,
+      RC_ASSERT(sightLine(w.descriptor, g.geometry(), w.position_W, g.find(c)->position_W, cfg.descriptor.height,
                           cfg.visibility) == Sight::Clear);
     }
     // Nothing else changed: edges = before ∪ new frontier edges ∪ connected.
