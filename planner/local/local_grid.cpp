@@ -132,7 +132,7 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
         for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
           for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj) {
             const std::uint16_t* near = &cells_[index(0, dj, dk)];
-            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di] & kCountMax;
+            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di] & ~kMarked;
           }
         // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as
         // 1/r²): the support needed grows the same way.
