@@ -1,6 +1,7 @@
 // bench_atsp: for every file in ../shared/tsplib, n, optimum, exact (time, proven or gap) and heuristic
-// (optimum hits, worst gap, median wall and CPU time over 5 seeds); then random instances (heuristic and solve() median
-// times). Prints markdown tables; asserts nothing. Usage: bench_atsp [exact_time_limit_s (default 10)]
+// (optimum hits, worst gap, median wall and CPU time over seeds 1-5; hits and worst gap over seeds 1-20); then random
+// instances (heuristic and solve() median times). Prints markdown tables; asserts nothing. Usage: bench_atsp
+// [exact_time_limit_s (default 10)]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -60,12 +61,15 @@ int main(int argc, char** argv) {
     const auto sa = std::filesystem::file_size(a), sb = std::filesystem::file_size(b);
     return sa != sb ? sa < sb : a < b;
   });
-  std::printf("exact: time limit %.0f s per instance (steady_clock); heuristic: default options, seeds 1-5\n\n",
-              exact_limit_s);
+  std::printf(
+      "exact: time limit %.0f s per instance (steady_clock); heuristic: default options, seeds 1-5 (times, hits, "
+      "gaps) and 1-20 (the last two columns)\n\n",
+      exact_limit_s);
   std::printf(
       "| instance | n | optimum | exact solver | exact time (ms) | exact result | heuristic hits | "
-      "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) | heuristic median CPU (ms) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) | heuristic median CPU (ms) | "
+      "hits seeds 1-20 | worst gap %% seeds 1-20 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& path : files) {
     const auto inst = tsplib::load(path.string());
     if (!inst) {
@@ -94,21 +98,28 @@ int main(int argc, char** argv) {
       ex_result = buf;
     }
     std::vector<double> times, cpu, gaps;
-    int hits = 0;
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    int hits = 0, hits20 = 0;
+    double worst20 = 0.0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       atsp::Options ho;
       ho.seed = seed;
       Result<atsp::Solution> h = Error{"not run", ""};
       const double c0 = cpuMs();
-      times.push_back(timeMs([&] { h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), ho); }));
-      cpu.push_back(cpuMs() - c0);
+      const double ms = timeMs([&] { h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), ho); });
+      const double cpu_ms = cpuMs() - c0;
       const double gap = 100.0 * static_cast<double>(h.value().cost - opt) / static_cast<double>(opt);
+      hits20 += h.value().cost == opt ? 1 : 0;
+      worst20 = std::max(worst20, gap);
+      if (seed > 5) continue;  // times, hits and gaps of the first columns stay over seeds 1-5
+      times.push_back(ms);
+      cpu.push_back(cpu_ms);
       gaps.push_back(gap);
       hits += h.value().cost == opt ? 1 : 0;
     }
-    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f | %.2f |\n", inst.value().name.c_str(),
-                m.size(), static_cast<long long>(opt), ex ? ex.value().solver.c_str() : "-", ex_ms, ex_result.c_str(),
-                hits, *std::max_element(gaps.begin(), gaps.end()), median(gaps), median(times), median(cpu));
+    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f | %.2f | %d/20 | %.2f |\n",
+                inst.value().name.c_str(), m.size(), static_cast<long long>(opt), ex ? ex.value().solver.c_str() : "-",
+                ex_ms, ex_result.c_str(), hits, *std::max_element(gaps.begin(), gaps.end()), median(gaps),
+                median(times), median(cpu), hits20, worst20);
   }
 
   std::printf(

@@ -8,6 +8,7 @@
 
 #include "atsp_test_support.h"
 #include "solvers/atsp/assignment.h"
+#include "solvers/atsp/initial_tour.h"
 #include "solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
@@ -38,7 +39,7 @@ void checkSearch(const CostMatrix& c, const Mode& mode, std::uint64_t seed, std:
   RC_ASSERT(used <= kicks);
 }
 
-// spec: ATSP-8
+// spec: ATSP-8 ATSP-9
 RC_GTEST_PROP(AtspLocalSearch, movesKeepATourAndItsTrackedCostOnCornerMatrices, ()) {
   const CostMatrix c = *test::genMatrix(1, 30);
   const Mode mode = *test::genMode(c.size());
@@ -74,6 +75,58 @@ RC_GTEST_PROP(AtspLocalSearch, nearSymmetricCostsExerciseReversalsAndStayAboveEx
   const auto e = solveHeldKarp(c, mode);
   RC_ASSERT(h.ok() && e.ok());
   RC_ASSERT(h.value().cost >= e.value().cost);
+}
+
+// spec: ATSP-8
+RC_GTEST_PROP(AtspLocalSearch, greedyStartsVisitEveryNodeOnceAndDependOnlyOnTheSeed, ()) {
+  const CostMatrix c = *test::genMatrix(1, 40);
+  const detail::WorkMatrix w = detail::makeWorkMatrix(c, *test::genMode(c.size()));
+  const int n = static_cast<int>(w.n);
+  // Any arc subset: too few arcs leave many paths to chain, all of them a complete cycle.
+  std::vector<detail::Arc> arcs;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j && *rc::gen::inRange(0, 4) == 0) arcs.push_back({i, j});
+  const std::uint64_t seed = *rc::gen::arbitrary<std::uint64_t>();
+  const int noise = *rc::gen::inRange(0, 200);
+  detail::Rng r1(seed), r2(seed);
+  const std::vector<int> a = detail::greedyCycle(w, arcs, r1, noise);
+  const std::vector<int> b = detail::greedyCycle(w, arcs, r2, noise);
+  RC_ASSERT(a == b);
+  std::vector<int> sorted = a;
+  std::sort(sorted.begin(), sorted.end());
+  RC_ASSERT(static_cast<int>(sorted.size()) == n);
+  for (int k = 0; k < n; ++k) RC_ASSERT(sorted[k] == k);
+}
+
+// spec: ATSP-8
+TEST(AtspLocalSearch, greedyStartTakesTheCheapestArcsWhenThereIsNoNoise) {
+  // Costs 1 on the cycle 0 -> 2 -> 1 -> 3 -> 0, 5 elsewhere: greedy over every arc without noise finds it.
+  std::vector<Cost> v(16, 5);
+  for (auto [i, j] : {std::pair{0, 2}, {2, 1}, {1, 3}, {3, 0}}) v[i * 4 + j] = 1;
+  const CostMatrix c = CostMatrix::fromRowMajor(4, v).value();
+  const detail::WorkMatrix w = detail::makeWorkMatrix(c, Mode::closed(0));
+  std::vector<detail::Arc> arcs;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (i != j) arcs.push_back({i, j});
+  detail::Rng rng(7);
+  EXPECT_EQ(detail::greedyCycle(w, arcs, rng, 0), (std::vector<int>{0, 2, 1, 3}));
+}
+
+// spec: ATSP-9
+RC_GTEST_PROP(AtspLocalSearch, defaultBudgetStopsAtTheCapOrAfterAStall, ()) {
+  const std::size_t n = *rc::gen::inRange<std::size_t>(4, 40);
+  const auto v = *rc::gen::container<std::vector<Cost>>(n * n, rc::gen::inRange<Cost>(0, 100000));
+  const CostMatrix c = CostMatrix::fromRowMajor(n, v).value();
+  Options o;
+  o.seed = *rc::gen::arbitrary<std::uint64_t>();
+  const auto r = solveLocalSearch(c, *test::genMode(n), o);
+  RC_ASSERT(r.ok());
+  const std::uint64_t used = r.value().nodes;
+  RC_ASSERT(used <= defaultKicks(n));
+  // Stopped on kicks before the cap: only the stall rule does that, and it needs stallKicks(n) kicks at least.
+  if (r.value().stop == StopReason::KickLimit && used < defaultKicks(n)) RC_ASSERT(used >= stallKicks(n));
 }
 
 }  // namespace

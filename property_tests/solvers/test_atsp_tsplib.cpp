@@ -46,23 +46,37 @@ TEST(AtspTsplib, branchAndBoundStoppedByNodeLimitReportsAGap) {
   EXPECT_GT(gapPercent(r.value()), 0.0);
 }
 
+constexpr Known kAll[] = {{"br17", 39},   {"ftv33", 1286}, {"ftv38", 1530}, {"ftv47", 1776},
+                          {"ft53", 6905}, {"ftv55", 1608}, {"ftv64", 1839}, {"kro124p", 36230}};
+
+Solution heuristic(const CostMatrix& c, std::uint64_t seed) {
+  Options o;
+  o.seed = seed;
+  auto r = solveLocalSearch(c, Mode::closed(0), o);
+  EXPECT_TRUE(r.ok());
+  return std::move(r).value();
+}
+
 // spec: ATSP-4
 TEST(AtspTsplib, heuristicStaysWithinOnePercentOnEverySeed) {
-  for (const Known k : {Known{"br17", 39}, Known{"ftv33", 1286}, Known{"ftv38", 1530}, Known{"ftv47", 1776},
-                        Known{"ft53", 6905}, Known{"ftv55", 1608}, Known{"ftv64", 1839}, Known{"kro124p", 36230}}) {
+  for (const Known k : kAll) {
     const CostMatrix c = loadShared(k.name);
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      const auto r = solveLocalSearch(c, Mode::closed(0), [seed] {
-        Options o;
-        o.seed = seed;
-        return o;
-      }());
-      ASSERT_TRUE(r.ok());
-      EXPECT_GE(r.value().cost, k.optimum) << k.name;
-      EXPECT_LE(static_cast<double>(r.value().cost), 1.01 * static_cast<double>(k.optimum))
-          << k.name << " seed " << seed;
-      EXPECT_LE(r.value().lower_bound, k.optimum) << k.name;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const Solution s = heuristic(c, seed);
+      EXPECT_GE(s.cost, k.optimum) << k.name;
+      EXPECT_LE(static_cast<double>(s.cost), 1.01 * static_cast<double>(k.optimum)) << k.name << " seed " << seed;
+      EXPECT_LE(s.lower_bound, k.optimum) << k.name;
     }
+  }
+}
+
+// spec: ATSP-4 ATSP-9
+TEST(AtspTsplib, heuristicReachesThePublishedOptimumOnFourOfFiveSeeds) {
+  for (const Known k : kAll) {
+    const CostMatrix c = loadShared(k.name);
+    int hits = 0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) hits += heuristic(c, seed).cost == k.optimum ? 1 : 0;
+    EXPECT_GE(hits, 4) << k.name;
   }
 }
 

@@ -5,6 +5,7 @@ add_library(omnitopo_atsp STATIC
   branch_and_bound.cpp
   cost_matrix.cpp
   held_karp.cpp
+  initial_tour.cpp
   local_search.cpp
   problem.cpp
   solve.cpp

@@ -55,10 +55,13 @@ Result<Solution> solveBranchAndBound(const CostMatrix& c, const Mode& mode, cons
   Cost best_cost = 0;
   std::uint64_t kicks = 0;
   StopReason ls_stop = StopReason::Completed;
-  // A short warm start (2n kicks unless set; 10n took the whole 50 ms budget at n = 100): the search proves the rest,
-  // and the planner's n = 20-30 case should not pay the full heuristic budget first.
+  // A short warm start (n kicks unless set; 10n took the whole 50 ms budget at n = 100): the search proves the rest,
+  // and the planner's n = 20-30 case should not pay the full heuristic budget first. n, not 2n, since the walk starts
+  // from a greedy tour and kicks harder when it stalls: solve() on bench_atsp's random open paths (5 instances) took
+  // 16 / 85 / 286 Mi instructions at n = 20 / 50 / 100 with the old 2n-kick walk, 18 / 97 / 388 with 2n of the new
+  // one, 11 / 53 / 261 with n; TSPLIB proofs: ftv33 -15%, ftv38 +17%, ftv47, ftv55 and ftv64 within 1%.
   Options warm = options;
-  if (warm.max_kicks == 0) warm.max_kicks = 2 * static_cast<std::uint64_t>(n);
+  if (warm.max_kicks == 0) warm.max_kicks = static_cast<std::uint64_t>(n);
   std::vector<std::size_t> best = detail::iteratedLocalSearch(w, warm, t0, root_lb, &best_cost, &kicks, &ls_stop);
 
   std::vector<Node> stack;

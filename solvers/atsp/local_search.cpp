@@ -5,28 +5,15 @@
 #include <numeric>
 
 #include "solvers/atsp/assignment.h"
+#include "solvers/atsp/initial_tour.h"
+#include "solvers/atsp/rng.h"
 #include "solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
 
 namespace {
 
-/// splitmix64: a fixed, portable generator (std distributions differ between standard libraries).
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, bound), bound >= 1 (the modulo bias is irrelevant here).
-  int below(int bound) { return static_cast<int>(next() % static_cast<std::uint64_t>(bound)); }
-
- private:
-  std::uint64_t s_;
-};
+using detail::Rng;
 
 // Tuned on TSPLIB (work to reach the optimum over 30-40 seeds): the cheapest arcs beat arcs ranked by
 // assignment reduced cost (kro124p 1.5x, ftv64 4x less work); 5 or 7 candidates cost more than they gained.
@@ -60,6 +47,19 @@ class Search {
       : w_(w), n_(static_cast<int>(w.n)), pos_(w.n), tmp_(w.n), queued_(w.n, 0), fwd_(w.n + 1, 0), bwd_(w.n + 1, 0) {
     buildCandidates();
   }
+  /// The search on the transposed matrix `wt` of `forward`'s: its successor candidates are forward's
+  /// predecessor candidates and vice versa (what buildCandidates would choose, without sorting again).
+  Search(const detail::WorkMatrix& wt, const Search& forward)
+      : w_(wt),
+        n_(forward.n_),
+        k_(forward.k_),
+        pos_(wt.n),
+        tmp_(wt.n),
+        out_(forward.in_),
+        in_(forward.out_),
+        queued_(wt.n, 0),
+        fwd_(wt.n + 1, 0),
+        bwd_(wt.n + 1, 0) {}
 
   /// Makes `tour` the current tour; `cost` is its work cost.
   void setTour(const std::vector<int>& tour, Cost cost) {
@@ -91,20 +91,13 @@ class Search {
     OMNITOPO_INVARIANT("ATSP-8", sum == cost_);
   }
 
-  /// Nearest-neighbour tour from `start` over the work costs.
-  std::vector<int> nearestNeighbour(int start) const {
-    std::vector<int> t{start};
-    std::vector<char> used(n_, 0);
-    used[start] = 1;
-    for (int k = 1; k < n_; ++k) {
-      const int from = t.back();
-      int best = -1;
-      for (int j = 0; j < n_; ++j)
-        if (!used[j] && (best < 0 || arc(from, j) < arc(from, best))) best = j;
-      used[best] = 1;
-      t.push_back(best);
-    }
-    return t;
+  /// The candidate arcs out of every node (the starting tours are built from them).
+  std::vector<detail::Arc> candidateArcs() const {
+    std::vector<detail::Arc> arcs;
+    arcs.reserve(out_.size());
+    for (int i = 0; i < n_; ++i)
+      for (int r = 0; r < k_; ++r) arcs.push_back({i, out_[static_cast<std::size_t>(i * k_ + r)].node});
+    return arcs;
   }
 
   /// Runs moves until no queued node improves (don't-look bits: only touched nodes are queued).
@@ -431,17 +424,41 @@ class Search {
 
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
-// Above n = 12: 300 kicks or 5n, whichever is more (measured on TSPLIB over 30 seeds: 80% of the runs reach
-// the optimum within 210 kicks on ft53, 360 on ftv38 and 480 on kro124p). Up to 12: 8n (random costs, 200
-// instances per n in 5..12: 4n missed the optimum on 6, by up to 12%; 8n on 2, by at most 2.5%). solve()
-// takes Held-Karp there, 10x faster still, so these kicks buy quality for direct calls only.
+// Up to 12 nodes: 8n kicks (random costs, 200 instances per n in 5..12: 4n missed the optimum on 6, by up
+// to 12%); solve() takes Held-Karp there, 10x faster still, so these kicks buy quality for direct calls only.
+// Above, 20n is only a cap: the stall rule ends the search first (TSPLIB, seeds 1-100: 150-200 kicks).
 std::uint64_t defaultKicks(std::size_t n) {
   const auto k = static_cast<std::uint64_t>(n);
-  return n <= 12 ? 8 * k : std::max<std::uint64_t>(300, 5 * k);
+  return n <= 12 ? 8 * k : 20 * k;
 }
+
+// TSPLIB, seeds 1-100, kicks-to-optimum: the longest run of kicks without a better tour on the way to the
+// optimum is under 120 in 90% of the runs on every instance; a kick changes O(1) arcs, so larger tours
+// need proportionally more.
+std::uint64_t stallKicks(std::size_t n) { return std::max<std::uint64_t>(120, static_cast<std::uint64_t>(n)); }
 
 namespace detail {
 
+namespace {
+
+// Starting tours: greedy over the candidate arcs, arc order perturbed by up to 5% per seed and restart.
+constexpr int kStartNoisePermille = 50;
+constexpr std::uint64_t kStartSalt = 0x2545F4914F6CDD1DULL;  // the starts' generator is not the kicks'
+
+}  // namespace
+
+// The walk: from a greedy start, kick and re-optimise, keep the result when it costs no more than the walk's
+// tour (equal tours let it drift across plateaus). While the walk finds nothing better, each kick applies one
+// more double bridge (every stall/6 kicks); after stall/2 kicks it restarts from a new greedy tour, every
+// other walk on the transposed matrix (its chain extends the other end of the path: the mirrored moves,
+// which the forward chain lacks). With its own budget the search ends once the best tour is stall kicks old
+// and the current walk has stalled too (a restarted walk still descending is not cut short).
+// Measured on TSPLIB (seeds 1-500 on ft53, 1-300 on the others) against the previous walk (nearest-neighbour
+// start, tours within one average arc of the best kept, 300-500 kicks): runs above 1% of the optimum
+// ft53 9/500 -> 0, kro124p 1.94% worst -> 0.03% (3 misses of 300), instructions per run (mean, seeds 1-20)
+// kro124p 69 -> 40 Mi, ft53 41 -> 44 Mi. The greedy start gave most of kro124p's gain (its local optimum is
+// 3.4% above the optimum, nearest neighbour's 9.7%), the alternating direction most of ft53's (on the
+// transposed ft53 alone 1 run of 500 ended above 1%, on the forward one 9; on kro124p 1 of 300 missed).
 std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options& options, double t0, Cost lower_bound,
                                              Cost* cost, std::uint64_t* kicks, StopReason* stop) {
   const int n = static_cast<int>(w.n);
@@ -456,19 +473,45 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
     *cost = w.cycleCost(best);
     return best;
   }
-  Search search(w);
-  const std::vector<int> first = search.nearestNeighbour(static_cast<int>(w.start));
-  search.setTour(first, search.cycleCost(first));
-  search.pushAll();
-  search.optimise();
-  std::vector<int> saved = search.tour();
-  Cost saved_cost = search.cost();
-  std::vector<int> best = saved;
-  Cost best_cost = saved_cost;
-  const std::uint64_t limit = options.max_kicks > 0 ? options.max_kicks : defaultKicks(w.n);
-  Rng rng(options.seed ^ 0x5DEECE66DULL);
+  WorkMatrix wt = w;  // the transposed matrix: its tours are the reversed tours, at the same cost
+  for (std::size_t i = 0; i < w.n; ++i)
+    for (std::size_t j = 0; j < w.n; ++j) wt.w[j * w.n + i] = w(i, j);
+  Search forward(w);
+  Search backward(wt, forward);
+  const std::vector<Arc> arcs = forward.candidateArcs();
+  Rng kick_rng(options.seed ^ 0x5DEECE66DULL);
+  Rng start_rng(options.seed ^ kStartSalt);
+  bool transposed = false;  // which search the walk runs in; tours of `backward` are reversed
+  auto search = [&]() -> Search& { return transposed ? backward : forward; };
+  auto reversedIf = [](bool flip, std::vector<int> t) {
+    if (flip) std::reverse(t.begin(), t.end());
+    return t;
+  };
+  auto startWalk = [&] {
+    const std::vector<int> t = reversedIf(transposed, greedyCycle(w, arcs, start_rng, kStartNoisePermille));
+    search().setTour(t, search().cycleCost(t));
+    search().pushAll();
+    search().optimise();
+  };
+  startWalk();
+  std::vector<int> walk = search().tour();
+  Cost walk_cost = search().cost();
+  std::vector<int> best = walk;
+  Cost best_cost = walk_cost;
+  const bool own_budget = options.max_kicks == 0;
+  const std::uint64_t limit = own_budget ? defaultKicks(w.n) : options.max_kicks;
+  const std::uint64_t stall = stallKicks(w.n);
+  const std::uint64_t restart_after = stall / 2, escalate_every = stall / 6;
+  std::uint64_t walk_improved = 0, best_improved = 0;  // kick counts at the last improvement
+  auto keepIfBest = [&] {
+    if (walk_cost >= best_cost) return;
+    best = reversedIf(transposed, walk);
+    best_cost = walk_cost;
+    best_improved = *kicks;
+  };
   while (best_cost > lower_bound) {
-    if (*kicks >= limit) {
+    const bool walk_stalled = *kicks - walk_improved >= restart_after;
+    if (*kicks >= limit || (own_budget && walk_stalled && *kicks - best_improved >= stall)) {
       *stop = StopReason::KickLimit;
       break;
     }
@@ -476,22 +519,29 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
       *stop = StopReason::TimeLimit;
       break;
     }
-    ++*kicks;
-    search.kick(rng);
-    search.optimise();
-    // The walk accepts any tour within one average arc of the best (measured on TSPLIB: plain descent with
-    // restarts needed 2x the work on kro124p; a band of 0.7 or 1.5 average arcs did worse on kro124p or ft53).
-    if (search.cost() <= best_cost + best_cost / n) {
-      saved = search.tour();
-      saved_cost = search.cost();
-      if (saved_cost < best_cost) {
-        best = saved;
-        best_cost = saved_cost;
-      }
-    } else {
-      search.setTour(saved, saved_cost);
+    if (walk_stalled) {
+      transposed = !transposed;
+      startWalk();
+      walk = search().tour();
+      walk_cost = search().cost();
+      walk_improved = *kicks;
+      keepIfBest();
+      continue;
     }
+    ++*kicks;
+    const std::uint64_t bridges = 1 + (*kicks - walk_improved) / escalate_every;
+    for (std::uint64_t b = 0; b < bridges; ++b) search().kick(kick_rng);
+    search().optimise();
+    if (search().cost() > walk_cost) {
+      search().setTour(walk, walk_cost);
+      continue;
+    }
+    if (search().cost() < walk_cost) walk_improved = *kicks;
+    walk = search().tour();
+    walk_cost = search().cost();
+    keepIfBest();
   }
+  OMNITOPO_ENSURES("ATSP-9", *kicks <= limit);
   *cost = best_cost;
   return {best.begin(), best.end()};
 }
