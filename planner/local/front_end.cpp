@@ -15,13 +15,18 @@ double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (a + s * d - p).norm();
 }
 
-// The largest s in [0, 1] with a + s (b - a) in box (a inside box).
-double stayInside(const Vec3& a, const Vec3& b, const Eigen::AlignedBox3d& box) {
+// The largest s in [0, 1] such that a + s (b - a) and the point `room` metres further on in the direction of
+// a-b both lie in box: each face is moved in by room times the direction's component towards it, so a window
+// that is thin in z does not stop level flight. 0 when a itself has no such room.
+double stayInsideWithRoom(const Vec3& a, const Vec3& b, const Eigen::AlignedBox3d& box, double room) {
+  const double L = (b - a).norm();
+  if (L <= 0.0) return 1.0;
+  const Vec3 u = (b - a) / L;
   double s = 1.0;
   for (int d = 0; d < 3; ++d) {
     const double step = b[d] - a[d];
-    if (step > 0.0) s = std::min(s, (box.max()[d] - a[d]) / step);
-    if (step < 0.0) s = std::min(s, (box.min()[d] - a[d]) / step);
+    if (step > 0.0) s = std::min(s, (box.max()[d] - room * u[d] - a[d]) / step);
+    if (step < 0.0) s = std::min(s, (box.min()[d] - room * u[d] - a[d]) / step);
   }
   return std::clamp(s, 0.0, 1.0);
 }
@@ -58,8 +63,6 @@ Result<FrontEndPath> frontEndPath(const LocalGrid& grid, const Vec3& start, cons
   OMNITOPO_EXPECTS("LOCAL-3", cfg.validate().ok() && !guide.empty());
   auto free = [&](const Vec3& p) { return grid.free(p, cfg.margin_m); };
   if (!free(start)) return Error{"the vehicle's position is not free in the local grid", "front_end.start"};
-  const Eigen::AlignedBox3d clip(grid.window().min() + Vec3::Constant(cfg.window_edge_m),
-                                 grid.window().max() - Vec3::Constant(cfg.window_edge_m));
   const std::vector<Vec3> joined = joinGuide(start, guide);
   FrontEndPath out;
   out.points.push_back(start);
@@ -68,7 +71,7 @@ Result<FrontEndPath> frontEndPath(const LocalGrid& grid, const Vec3& start, cons
   for (std::size_t k = 1; k < joined.size(); ++k) {
     const Vec3& a = out.points.back();
     const double L = (joined[k] - a).norm();
-    double s = clip.contains(a) ? stayInside(a, joined[k], clip) : 0.0;
+    double s = stayInsideWithRoom(a, joined[k], grid.window(), cfg.window_edge_m);
     if (L > 0.0) s = std::min(s, (cfg.horizon_m - length) / L);
     if (s < 1.0) {
       out.reaches_guide_end = false;

@@ -14,7 +14,8 @@ namespace omnitopo::planner {
 /// Front-end settings; validate() before use.
 struct FrontEndConfig {
   double horizon_m = 2.5;      ///< the guide is cut after this much path length, metres
-  double window_edge_m = 0.9;  ///< and this far inside the window's faces (room to brake from 1.8 m/s), metres
+  double window_edge_m = 0.9;  ///< and where less than this is left ahead inside the window (room to brake from
+                               ///< 1.8 m/s, along the direction of travel only), metres
   double margin_m = 0.05;      ///< free means clearance ≥ vehicle radius + margin_m, metres
   ompl_front::RrtConfig rrt;
   /// Names the bad field.

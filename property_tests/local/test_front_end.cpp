@@ -77,6 +77,31 @@ TEST(FrontEnd, joinsTheGuideFromTheVehicle) {
   EXPECT_EQ(joinGuide(Vec3::Zero(), {Vec3::Zero()}), (std::vector<Vec3>{Vec3::Zero(), Vec3::Zero()}));
 }
 
+namespace {
+
+// A grid over flight bounds 20 x 20 x 2 m (the window is 1.5 m high there: 0.25 m in from every bound).
+LocalGrid gridInBounds(const Vec3& body, const std::vector<Vec3>& points_W = {}) {
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  EXPECT_TRUE(grid.build(scene::frameAt(body, points_W), Eigen::AlignedBox3d(Vec3::Zero(), Vec3(20, 20, 2))).ok());
+  return grid;
+}
+
+}  // namespace
+
+// spec: LOCAL-3
+TEST(FrontEnd, levelFlightIsNotCutByALowWindow) {
+  // 0.75 m above and below the body: less than window_edge_m, which only level motion's braking never needs.
+  const Vec3 start(10, 10, 1);
+  const LocalGrid grid = gridInBounds(start);
+  const auto near = frontEndPath(grid, start, {start, Vec3(11.5, 10, 1)}, FrontEndConfig{}).value();
+  EXPECT_TRUE(near.reaches_guide_end);
+  EXPECT_EQ(near.points.back(), Vec3(11.5, 10, 1));
+  // Further away: a free end, cut where braking from it still fits inside the window (2.75 - 0.9 m ahead).
+  const auto far = frontEndPath(grid, start, {start, Vec3(18, 10, 1)}, FrontEndConfig{}).value();
+  EXPECT_FALSE(far.reaches_guide_end);
+  EXPECT_NEAR(far.points.back().x(), grid.window().max().x() - FrontEndConfig{}.window_edge_m, 1e-9);
+}
+
 // spec: LOCAL-3
 TEST(FrontEnd, startInsideAnObstacleIsAnError) {
   LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
