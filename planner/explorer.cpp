@@ -88,6 +88,20 @@ bool Explorer::onFinalLeg(const Vec3& position, double t) const {
          (arrivals_.size() == 1 || arrivals_[arrivals_.size() - 2].first <= t);
 }
 
+Vec3 Explorer::reachableByLocal(const Vec3& p_W) const {
+  if (!cfg_.graph.bounds) return p_W;
+  // The local grid's usable window keeps faceMargin() inside the flight bounds, and the front end lets a
+  // trajectory come to rest half a cell further in: a node nearer a face than that is flown to the nearest point
+  // there (within reach_radius of it while the margin is less, so that it is still visited).
+  const double margin = cfg_.local.grid.faceMargin() + 0.5 * cfg_.local.grid.resolution;
+  const Vec3 lo = cfg_.graph.bounds->min + Vec3::Constant(margin);
+  const Vec3 hi = cfg_.graph.bounds->max - Vec3::Constant(margin);
+  Vec3 q = p_W;
+  for (int d = 0; d < 3; ++d)
+    if (lo[d] <= hi[d]) q[d] = std::clamp(q[d], lo[d], hi[d]);
+  return q;
+}
+
 void Explorer::planLocal(const Frame& frame, double t, Step& out) {
   const double t0 = clock_();
   ++stats_.local_plans;
@@ -140,8 +154,10 @@ bool Explorer::blockedAhead(const Frame& frame, const Vec3& position, double t) 
   if (!arc) return false;
   Vec3 piece_end = arc->end();
   for (const Arc& a : trajectory_.arcs())
-    if (a.t_start >= arc->t_start && a.direction == arc->direction) piece_end = a.end();
-    else if (a.t_start > arc->t_start) break;
+    if (a.t_start >= arc->t_start && a.direction == arc->direction)
+      piece_end = a.end();
+    else if (a.t_start > arc->t_start)
+      break;
   const double ahead = std::min(cfg_.blocked_lookahead, (piece_end - position).norm());
   if (ahead <= 1e-6) return false;
   // Judged in the vehicle's own height band, not the graph's: what passes over or under the body is no block.
@@ -178,8 +194,8 @@ NodeId Explorer::planningOrigin(const Descriptor& D, const Vec3& position) const
     if (n->type != NodeType::Waypoint) continue;
     const double d = (n->position_W - position).norm();
     if (best.valid() && d >= best_d) continue;
-    if (sightLine(D, graph_.geometry(), position, n->position_W, cfg_.graph.descriptor.height,
-                  cfg_.graph.visibility) == Sight::Clear) {
+    if (sightLine(D, graph_.geometry(), position, n->position_W, cfg_.graph.descriptor.height, cfg_.graph.visibility) ==
+        Sight::Clear) {
       best = id;
       best_d = d;
     }
@@ -215,8 +231,8 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
   const Vec3 expected_v = moving ? trajectory_.velocity(t) : Vec3::Zero();
   atsp::Options opt;
   opt.now_s = clock_;
-  auto gp = graph_.frontierCount() == 0 ? std::nullopt
-                                        : planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
+  auto gp =
+      graph_.frontierCount() == 0 ? std::nullopt : planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
   if (!gp && graph_.frontierCount() > 0) {
     // Every frontier left is cut off by blocked edges (EXPL-3): unreachable, removed and counted.
     for (NodeId f : graph_.frontierIds()) {
@@ -237,7 +253,7 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
     dropTarget();
   } else if (local_) {
     guide_.clear();
-    for (NodeId id : gp->path.nodes) guide_.push_back(graph_.find(id)->position_W);
+    for (NodeId id : gp->path.nodes) guide_.push_back(reachableByLocal(graph_.find(id)->position_W));
     target_ = gp->target;
     invalid_streak_ = 0;
     blocked_streak_ = 0;

@@ -27,21 +27,21 @@ enum class LocalMotion {
 struct ExplorerConfig {
   GraphConfig graph;
   GlobalPlannerConfig global;
-  double v_max = 2.0;              ///< m/s
-  double a_max = 2.0;              ///< m/s²
-  double reach_radius = 0.3;       ///< a target this near (horizontally) is visited, metres
-  double correction_range = 5.0;   ///< node correction judges targets nearer than this, metres (braking from
-                                   ///< 2 m/s at 2 m/s² takes 1 m: judge early)
+  double v_max = 2.0;                ///< m/s
+  double a_max = 2.0;                ///< m/s²
+  double reach_radius = 0.3;         ///< a target this near (horizontally) is visited, metres
+  double correction_range = 5.0;     ///< node correction judges targets nearer than this, metres (braking from
+                                     ///< 2 m/s at 2 m/s² takes 1 m: judge early)
   int correction_confirmations = 2;  ///< consecutive Invalid verdicts before a target is removed
-  double blocked_lookahead = 2.0;  ///< an obstacle this near on the way ahead stops the vehicle, metres
-  double blocked_half_width = 0.15; ///< corridor for that check, metres (the vehicle's radius)
-  double blocked_height = 0.4;     ///< height band of that check, metres (the body's 0.3 m and a margin)
-  int blocked_confirmations = 2;   ///< consecutive blocked frames before the vehicle stops and re-plans
-  int max_attempts = 3;            ///< a target not reached after this many attempts is removed
-  double attempt_grace_s = 3.0;    ///< an attempt fails when the trajectory ended this long ago, seconds
-  double progress_timeout_s = 6.0; ///< or when the vehicle came no nearer to its target for this long, seconds
+  double blocked_lookahead = 2.0;    ///< an obstacle this near on the way ahead stops the vehicle, metres
+  double blocked_half_width = 0.15;  ///< corridor for that check, metres (the vehicle's radius)
+  double blocked_height = 0.4;       ///< height band of that check, metres (the body's 0.3 m and a margin)
+  int blocked_confirmations = 2;     ///< consecutive blocked frames before the vehicle stops and re-plans
+  int max_attempts = 3;              ///< a target not reached after this many attempts is removed
+  double attempt_grace_s = 3.0;      ///< an attempt fails when the trajectory ended this long ago, seconds
+  double progress_timeout_s = 6.0;   ///< or when the vehicle came no nearer to its target for this long, seconds
   LocalMotion local_motion = LocalMotion::Follower;
-  LocalPlannerConfig local;        ///< its v_max and a_max are this config's (set by Explorer::create)
+  LocalPlannerConfig local;  ///< its v_max and a_max are this config's (set by Explorer::create)
 
   /// The paper read literally (GraphConfig::paperLiteral, no blocked check).
   static ExplorerConfig paperLiteral();
@@ -58,13 +58,13 @@ struct ExplorerStats {
   std::size_t unreachable_removed = 0;
   std::size_t blocked_stops = 0;
   std::size_t blocked_edges = 0;
-  std::size_t local_plans = 0;          ///< local planner calls (optimised motion)
-  std::size_t local_replans = 0;        ///< of which optimised anew (not the kept plan)
-  std::size_t optimiser_failures = 0;   ///< calls where no optimised trajectory passed the certificate
-  std::size_t fallback_follower = 0;    ///< of which flew the follower fallback
-  std::size_t fallback_stop = 0;        ///< of which stopped
-  std::size_t rrt_uses = 0;             ///< calls whose front end needed RRT-Connect
-  double certified_max_speed = 0.0;     ///< over the certificates of the trajectories flown
+  std::size_t local_plans = 0;         ///< local planner calls (optimised motion)
+  std::size_t local_replans = 0;       ///< of which optimised anew (not the kept plan)
+  std::size_t optimiser_failures = 0;  ///< calls where no optimised trajectory passed the certificate
+  std::size_t fallback_follower = 0;   ///< of which flew the follower fallback
+  std::size_t fallback_stop = 0;       ///< of which stopped
+  std::size_t rrt_uses = 0;            ///< calls whose front end needed RRT-Connect
+  double certified_max_speed = 0.0;    ///< over the certificates of the trajectories flown
   double certified_max_acc = 0.0;
   double certified_min_clearance_m = std::numeric_limits<double>::infinity();
 };
@@ -92,6 +92,8 @@ class Explorer : public ExplorationPolicy {
   NodeId planningOrigin(const Descriptor& D, const Vec3& position) const;
   void plan(const Frame& frame, const Descriptor& D, const Vec3& position, double t, Step& out);
   void planLocal(const Frame& frame, double t, Step& out);
+  // p_W moved into the part of the flight bounds the local planner's window can use (optimised motion).
+  Vec3 reachableByLocal(const Vec3& p_W) const;
   bool onFinalLeg(const Vec3& position, double t) const;
   bool blockedAhead(const Frame& frame, const Vec3& position, double t) const;
   void failAttempt(NodeId target);
@@ -101,21 +103,21 @@ class Explorer : public ExplorationPolicy {
   ExplorerConfig cfg_;
   TopoGraph graph_;
   std::function<double()> clock_;
-  std::optional<LocalPlanner> local_;   // set for optimised motion
-  std::vector<Vec3> guide_;             // the node path to the target, world frame (optimised motion)
-  double progress_best_ = 0.0;          // least distance to the target since it was chosen
-  double progress_time_ = 0.0;          // when it last shrank by progress_step
-  NodeId current_;                      // the last node the vehicle stood at (visited or passed)
+  std::optional<LocalPlanner> local_;  // set for optimised motion
+  std::vector<Vec3> guide_;            // the node path to the target, world frame (optimised motion)
+  double progress_best_ = 0.0;         // least distance to the target since it was chosen
+  double progress_time_ = 0.0;         // when it last shrank by progress_step
+  NodeId current_;                     // the last node the vehicle stood at (visited or passed)
   NodeId target_;
   Trajectory trajectory_ = Trajectory::hold(Vec3::Zero(), 0.0);
   std::vector<std::pair<double, NodeId>> arrivals_;  // when the trajectory comes to rest at each path node
   std::map<NodeId, int> attempts_;
-  EdgeSet blocked_edges_;               // edges found blocked in flight: later plans avoid them
-  NodeId plan_origin_;                  // the node the current plan starts on (invalid: between nodes)
+  EdgeSet blocked_edges_;  // edges found blocked in flight: later plans avoid them
+  NodeId plan_origin_;     // the node the current plan starts on (invalid: between nodes)
   int invalid_streak_ = 0;
   int blocked_streak_ = 0;
   double last_stamp_ = -1e300;
-  double plan_start_ = -1e300;          // when the current plan's own pieces start (after braking)
+  double plan_start_ = -1e300;  // when the current plan's own pieces start (after braking)
   bool finished_ = false;
   ExplorerStats stats_;
   std::size_t last_descriptor_bytes_ = 0;

@@ -44,7 +44,8 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
   j["finished"] = rec.finished;
   j["timed_out"] = rec.timed_out;
   j["collisions"] = rec.collisions;
-  if (rec.first_collision) j["first_collision"] = {rec.first_collision->x(), rec.first_collision->y(), rec.first_collision->z()};
+  if (rec.first_collision)
+    j["first_collision"] = {rec.first_collision->x(), rec.first_collision->y(), rec.first_collision->z()};
   j["sim_time_s"] = rec.sim_time_s;
   j["path_length_m"] = rec.path_length_m;
   j["coverage"] = rec.coverage;
@@ -75,9 +76,8 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
     // What the certificates of the flown trajectories showed (the figures above are measured by the simulator).
     const double clearance = std::isfinite(st.certified_min_clearance_m) ? st.certified_min_clearance_m : -1.0;
     j["trajectory"]["backend"] = trajopt::backendName(explorer.config().local.backend);
-    j["trajectory"]["certified"] = {{"max_speed", st.certified_max_speed},
-                                    {"max_acc", st.certified_max_acc},
-                                    {"min_clearance_m", clearance}};
+    j["trajectory"]["certified"] = {
+        {"max_speed", st.certified_max_speed}, {"max_acc", st.certified_max_acc}, {"min_clearance_m", clearance}};
     j["trajectory"]["local_plans"] = st.local_plans;
     j["trajectory"]["local_replans"] = st.local_replans;
     j["trajectory"]["optimiser_failures"] = st.optimiser_failures;
@@ -104,8 +104,10 @@ report::OccupancySlice sliceAt(const sim::GroundTruth& gt, const sim::CoverageTr
       const Vec3 p(s.origin.x + (ix + 0.5) * s.resolution_m, s.origin.y + (iy + 0.5) * s.resolution_m, z);
       const sim::Cell c = gt.cellOf(p);
       std::uint8_t v = report::cell::kUnknown;
-      if (gt.occupied(c)) v = report::cell::kOccupied;
-      else if (gt.inGrid(c) && tracker.observed().test(gt.index(c))) v = report::cell::kObserved;
+      if (gt.occupied(c))
+        v = report::cell::kOccupied;
+      else if (gt.inGrid(c) && tracker.observed().test(gt.index(c)))
+        v = report::cell::kObserved;
       s.cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(s.width) + static_cast<std::size_t>(ix)] = v;
     }
   return s;
@@ -155,7 +157,8 @@ Status writeRunFiles(const std::string& dir, const nlohmann::json& report, const
   report::TopDownMap map;
   map.title = world.name + ": " + explorer.name() + " (" + std::to_string(explorer.graph().waypointCount()) +
               " waypoints, coverage " + std::to_string(static_cast<int>(std::lround(100.0 * rec.coverage))) + "%)";
-  map.bounds = report::Bounds2{{world.bounds.min.x(), world.bounds.min.y()}, {world.bounds.max.x(), world.bounds.max.y()}};
+  map.bounds =
+      report::Bounds2{{world.bounds.min.x(), world.bounds.min.y()}, {world.bounds.max.x(), world.bounds.max.y()}};
   map.raster = sliceAt(gt, tracker, world, world.start.z());
   for (const Vec3& p : rec.flown) map.trajectory.push_back(xy(p));
   const TopoGraph& g = explorer.graph();

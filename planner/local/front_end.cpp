@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 namespace omnitopo::planner {
 
@@ -39,6 +42,10 @@ Status FrontEndConfig::validate() const {
   if (!(std::isfinite(window_edge_m) && window_edge_m >= 0.0))
     return Error{"must be finite and ≥ 0", "front_end.window_edge_m"};
   if (!(std::isfinite(margin_m) && margin_m >= 0.0)) return Error{"must be finite and ≥ 0", "front_end.margin_m"};
+  if (!(std::isfinite(goal_shift_m) && goal_shift_m >= 0.0))
+    return Error{"must be finite and ≥ 0", "front_end.goal_shift_m"};
+  if (!(std::isfinite(goal_margin_m) && goal_margin_m >= margin_m))
+    return Error{"must be finite and ≥ margin_m", "front_end.goal_margin_m"};
   return rrt.validate();
 }
 
@@ -58,28 +65,94 @@ std::vector<Vec3> joinGuide(const Vec3& start, const std::vector<Vec3>& guide) {
   return out;
 }
 
+namespace {
+
+// Level unit directions, every 360/16 degrees from +x.
+std::vector<Vec3> levelDirections() {
+  constexpr int kAzimuths = 16;
+  std::vector<Vec3> out;
+  for (int i = 0; i < kAzimuths; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / kAzimuths;
+    out.emplace_back(std::cos(a), std::sin(a), 0.0);
+  }
+  return out;
+}
+
+// The first ring (half-cell steps up to `radius`) around c with a point that `accept` takes, and on it the
+// accepted point of least `rank`; nullopt when no ring has one.
+std::optional<Vec3> nearestRingPoint(const LocalGrid& grid, const Vec3& c, double radius,
+                                     const std::vector<Vec3>& directions,
+                                     const std::function<bool(const Vec3&)>& accept,
+                                     const std::function<double(const Vec3&)>& rank) {
+  const double step = 0.5 * grid.config().resolution;
+  const int rings = static_cast<int>(std::floor(radius / step + 1e-9));
+  for (int ring = 1; ring <= rings; ++ring) {
+    std::optional<Vec3> best;
+    double best_rank = std::numeric_limits<double>::infinity();
+    for (const Vec3& d : directions) {
+      const Vec3 e = c + ring * step * d;
+      if (const double r = rank(e); r < best_rank && accept(e)) {
+        best = e;
+        best_rank = r;
+      }
+    }
+    if (best) return best;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Result<FrontEndPath> frontEndPath(const LocalGrid& grid, const Vec3& start, const std::vector<Vec3>& guide,
                                   const FrontEndConfig& cfg) {
   OMNITOPO_EXPECTS("LOCAL-3", cfg.validate().ok() && !guide.empty());
   auto free = [&](const Vec3& p) { return grid.free(p, cfg.margin_m); };
-  if (!free(start)) return Error{"the vehicle's position is not free in the local grid", "front_end.start"};
   const std::vector<Vec3> joined = joinGuide(start, guide);
+  if (!free(start)) return Error{"the vehicle's position is not free in the local grid", "front_end.start"};
   FrontEndPath out;
   out.points.push_back(start);
   out.reaches_guide_end = true;
   double length = 0.0;
+  // Resting needs no room beyond the end, only half a cell inside the window (a curve that ends at rest on the
+  // window's face would leave it by rounding).
+  const double half_cell = 0.5 * grid.config().resolution;
+  const Eigen::AlignedBox3d inset(grid.window().min() + Vec3::Constant(half_cell),
+                                  grid.window().max() - Vec3::Constant(half_cell));
   for (std::size_t k = 1; k < joined.size(); ++k) {
     const Vec3& a = out.points.back();
-    const double L = (joined[k] - a).norm();
-    double s = stayInsideWithRoom(a, joined[k], grid.window(), cfg.window_edge_m);
-    if (L > 0.0) s = std::min(s, (cfg.horizon_m - length) / L);
-    if (s < 1.0) {
-      out.reaches_guide_end = false;
-      if (s > 0.0) out.points.push_back(a + s * (joined[k] - a));
-      break;
+    const Vec3& b = joined[k];
+    const double L = (b - a).norm();
+    const double horizon = L > 0.0 ? (cfg.horizon_m - length) / L : 1.0;
+    const double room = stayInsideWithRoom(a, b, grid.window(), cfg.window_edge_m);
+    if (std::min(horizon, room) >= 1.0) {
+      out.points.push_back(b);
+      length += L;
+      continue;
     }
-    out.points.push_back(joined[k]);
-    length += L;
+    const double rest = inset.contains(a) ? stayInsideWithRoom(a, b, inset, 0.0) : 0.0;
+    out.reaches_guide_end = k + 1 == joined.size() && std::min(horizon, rest) >= 1.0;
+    // A free end with room to brake beyond it while that still gains a cell; else (the guide leaves the flight
+    // volume, or turns towards a face too near to brake before) an end at rest as far as the window allows.
+    out.cut = !out.reaches_guide_end && std::min(horizon, room) * L >= grid.config().resolution;
+    const double s = out.reaches_guide_end ? 1.0 : (out.cut ? std::min(horizon, room) : std::min(horizon, rest));
+    if (s > 0.0) out.points.push_back(a + s * (b - a));
+    break;
+  }
+  // An end at rest wants room around it: the vehicle stays there, and a visit there looks for frontiers along
+  // corridors of the vehicle's width. One without goal_margin_m moves to the nearest point within goal_shift_m
+  // that has it (level, nearest the path on a ring), else, when it is not free, to the nearest free one.
+  if (!out.cut && out.points.size() >= 2) {
+    const Vec3 from = out.points[out.points.size() - 2], end = out.points.back();
+    const auto roomy = [&](const Vec3& p) { return grid.free(p, cfg.goal_margin_m); };
+    const auto nearer_path = [&](const Vec3& e) { return (e - from).norm(); };
+    std::optional<Vec3> moved;
+    if (!roomy(end)) moved = nearestRingPoint(grid, end, cfg.goal_shift_m, levelDirections(), roomy, nearer_path);
+    if (!moved && !free(end))
+      moved = nearestRingPoint(grid, end, cfg.goal_shift_m, levelDirections(), free, nearer_path);
+    if (moved) {
+      out.points.back() = *moved;
+      out.reaches_guide_end = false;
+    }
   }
   if (out.points.size() == 1) out.points.push_back(start);
   // Pull an end that lies in an obstacle back along the path to the last free point.

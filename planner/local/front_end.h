@@ -3,6 +3,7 @@
 // clipped to the horizon and the window; where a straight segment is blocked in the inflated grid, RRT-Connect
 // (solvers/ompl_front) in the window finds the way around to the clipped end.
 
+#include <optional>
 #include <vector>
 
 #include "core/result.h"
@@ -13,10 +14,13 @@ namespace omnitopo::planner {
 
 /// Front-end settings; validate() before use.
 struct FrontEndConfig {
-  double horizon_m = 2.5;      ///< the guide is cut after this much path length, metres
-  double window_edge_m = 0.9;  ///< and where less than this is left ahead inside the window (room to brake from
-                               ///< 1.8 m/s, along the direction of travel only), metres
-  double margin_m = 0.05;      ///< free means clearance ≥ vehicle radius + margin_m, metres
+  double horizon_m = 2.5;       ///< the guide is cut after this much path length, metres
+  double window_edge_m = 0.9;   ///< and where less than this is left ahead inside the window (room to brake from
+                                ///< 1.8 m/s, along the direction of travel only), metres
+  double margin_m = 0.05;       ///< free means clearance ≥ vehicle radius + margin_m, metres
+  double goal_shift_m = 0.25;   ///< an end at rest without goal_margin_m moves up to this far to one with it (or,
+                                ///< when not free, to a free one), metres; less than the explorer's reach_radius
+  double goal_margin_m = 0.15;  ///< the margin an end at rest wants (a visit there needs corridors of 0.25 m)
   ompl_front::RrtConfig rrt;
   /// Names the bad field.
   Status validate() const;
@@ -25,7 +29,8 @@ struct FrontEndConfig {
 /// A collision-free polyline in the window from the vehicle to the clipped guide end.
 struct FrontEndPath {
   std::vector<Vec3> points;        ///< ≥ 2 points, the first the vehicle's position
-  bool reaches_guide_end = false;  ///< the last point is the guide's last point (not cut)
+  bool reaches_guide_end = false;  ///< the last point is the guide's last point (not cut, not pulled back)
+  bool cut = false;                ///< cut by the horizon or the window: its end has room to brake beyond it
   bool used_rrt = false;           ///< a blocked segment was replaced by an RRT-Connect path
 };
 

@@ -100,7 +100,7 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   nz_ = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / r - 1e-9)), 1, cap_z_);
   // The usable window keeps one radius plus a cell from the grid's faces: an obstacle just outside the grid is
   // then never nearer than the certificate can see.
-  const double margin = cfg_.vehicle_radius + r;
+  const double margin = cfg_.faceMargin();
   window_ = Eigen::AlignedBox3d(lo + Vec3::Constant(margin), hi - Vec3::Constant(margin));
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
   std::fill(count_.begin(), count_.begin() + cells, 0);

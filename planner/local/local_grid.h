@@ -32,6 +32,8 @@ struct LocalGridConfig {
   double bound_range_m = 0.5;    ///< clearanceBound is exact up to this distance (less half a cell diagonal)
   int min_support = 2;           ///< points a cell's 3x3x3 neighbourhood needs to be an obstacle (1: every point)
   double near_support_m2 = 1.0;  ///< and at range r from the body at least near_support_m2 / r² of them (0: off)
+  /// The usable window keeps this far from the grid's faces: one radius and one cell, metres.
+  double faceMargin() const { return vehicle_radius + resolution; }
   /// Names the bad field.
   Status validate() const;
 };

@@ -147,11 +147,11 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
     return std::move(plan);
   };
 
-  // Fast path: the last certified plan is for the same goal, is being flown, still has enough left, and still
-  // passes the certificate on this frame's grid.
+  // Fast path: the last certified plan is for the same goal, is being flown, still has enough left (or ends at
+  // rest where the front end ended and has not ended yet), and still passes the certificate on this frame's grid.
   if (kept_ && (kept_goal_ - guide_W.back()).norm() < 1e-6 && state.t >= kept_->startTime() &&
       (kept_->position(state.t) - state.p).norm() < 0.02 && (kept_->velocity(state.t) - state.v).norm() < 0.05 &&
-      (kept_final_ || kept_until_ - state.t >= cfg_.keep_min_remaining_s)) {
+      (kept_rest_ ? state.t < kept_->endTime() : kept_until_ - state.t >= cfg_.keep_min_remaining_s)) {
     const Certificate c = certify(*kept_, grid_, cc, state.t);
     out.stats.certify_ms = (clock_() - t_grid) * 1e3;
     if (c.ok) {
@@ -172,7 +172,9 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
   }
   out.front_path = front.value().points;
   out.stats.used_rrt = front.value().used_rrt;
-  const bool rest = is_final_target && front.value().reaches_guide_end;
+  // Not cut: the path ends at the target (or a point beside it with room), or where the window or an obstacle
+  // ends the guide; nothing is flown beyond it.
+  const bool rest = is_final_target && !front.value().cut;
   const double t_field = clock_();
   // The field where the optimiser can go: around the front-end path, with room for the soft clearance (beyond
   // it the field may miss obstacles; the certificate reads the occupancy itself, not this field).
@@ -195,7 +197,7 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
     out.certificate = c;
     kept_ = *traj;
     kept_goal_ = guide_W.back();
-    kept_final_ = end_at_rest && rest;
+    kept_rest_ = end_at_rest && rest;
     kept_until_ =
         traj->pieces().empty() ? traj->endTime() : traj->pieces().back().t_start + traj->pieces().back().duration;
     return finish(out);

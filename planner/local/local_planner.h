@@ -80,7 +80,11 @@ struct VehicleState {
 };
 
 /// Which fallback was flown.
-enum class Fallback { None, Follower, Stop };
+enum class Fallback {
+  None,
+  Follower,  ///< brake, then the straight-segment follower along the front-end path (certified)
+  Stop,      ///< brake to rest (certificate as it is)
+};
 
 /// Counts and times of one call.
 struct LocalPlanStats {
@@ -111,8 +115,9 @@ class LocalPlanner {
   static Result<LocalPlanner> create(const LocalPlannerConfig& cfg, std::function<double()> clock);
 
   /// Plan from `state` along `guide_W` (the global node path, ≥ 1 point) using only `frame`'s points; ends at
-  /// rest when the clipped guide ends at its last point and is_final_target. bounds_W: the flight volume, if
-  /// known. Error for bad input (non-finite state, empty or non-finite guide, bad pose); otherwise a plan.
+  /// rest when the front-end path is not cut (FrontEndPath::cut) and is_final_target. bounds_W: the flight
+  /// volume, if known. Error for bad input (non-finite state, empty or non-finite guide, bad pose); otherwise a
+  /// plan.
   Result<LocalPlan> plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
                          bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
 
@@ -135,7 +140,7 @@ class LocalPlanner {
   std::optional<Trajectory> kept_;  // the last certified optimised plan
   Vec3 kept_goal_ = Vec3::Zero();   // the guide's last point it was planned for
   double kept_until_ = 0.0;         // when its optimised part ends (a braking tail may follow)
-  bool kept_final_ = false;         // it ends at rest at kept_goal_
+  bool kept_rest_ = false;          // it ends at rest where its front-end path ended (not cut)
 };
 
 }  // namespace omnitopo::planner

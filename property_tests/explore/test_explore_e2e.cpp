@@ -102,8 +102,9 @@ TEST(ExploreEndToEnd, optimisedMotionFliesCertifiedTrajectoriesAndReportsThem) {
   const auto& tr = r.report["trajectory"];
   EXPECT_EQ(tr["local_motion"], "optimised");
   EXPECT_GT(tr["local_plans"].get<int>(), 0);
-  EXPECT_LE(tr["certified"]["max_speed"].get<double>(), cfg.explorer.v_max);
-  EXPECT_LE(tr["certified"]["max_acc"].get<double>(), cfg.explorer.a_max);
+  // Within the certificate's own rounding allowance (LOCAL-4: relative 1e-9; braking sits exactly on a_max).
+  EXPECT_LE(tr["certified"]["max_speed"].get<double>(), cfg.explorer.v_max * (1 + 1e-9));
+  EXPECT_LE(tr["certified"]["max_acc"].get<double>(), cfg.explorer.a_max * (1 + 1e-9));
   EXPECT_GE(tr["certified"]["min_clearance_m"].get<double>(), cfg.explorer.local.grid.vehicle_radius);
   EXPECT_GT(r.report["memory_bytes"]["local_grid"].get<double>(), 0.0);
 }

@@ -48,7 +48,12 @@ RC_GTEST_PROP(FrontEnd, pathIsFreeStartsAtTheVehicleAndStaysInTheWindow, ()) {
   if (!p.used_rrt) {
     double length = 0;
     for (std::size_t k = 0; k + 1 < p.points.size(); ++k) length += (p.points[k + 1] - p.points[k]).norm();
-    RC_ASSERT(length <= cfg.horizon_m + 1e-9);
+    RC_ASSERT(length <= cfg.horizon_m + cfg.goal_shift_m + 1e-9);
+  }
+  // A free end has room to brake beyond it, along its last segment, inside the window.
+  if (p.cut && !p.used_rrt) {
+    const Vec3 u = (p.points.back() - p.points[p.points.size() - 2]).normalized();
+    RC_ASSERT(grid.window().contains(p.points.back() + (cfg.window_edge_m - 1e-9) * u));
   }
   // Deterministic: the same grid, guide and seed give the same path.
   RC_ASSERT(frontEndPath(grid, Vec3::Zero(), guide, cfg).value().points == p.points);
@@ -95,11 +100,64 @@ TEST(FrontEnd, levelFlightIsNotCutByALowWindow) {
   const LocalGrid grid = gridInBounds(start);
   const auto near = frontEndPath(grid, start, {start, Vec3(11.5, 10, 1)}, FrontEndConfig{}).value();
   EXPECT_TRUE(near.reaches_guide_end);
+  EXPECT_FALSE(near.cut);
   EXPECT_EQ(near.points.back(), Vec3(11.5, 10, 1));
   // Further away: a free end, cut where braking from it still fits inside the window (2.75 - 0.9 m ahead).
   const auto far = frontEndPath(grid, start, {start, Vec3(18, 10, 1)}, FrontEndConfig{}).value();
-  EXPECT_FALSE(far.reaches_guide_end);
+  EXPECT_TRUE(far.cut);
   EXPECT_NEAR(far.points.back().x(), grid.window().max().x() - FrontEndConfig{}.window_edge_m, 1e-9);
+}
+
+// spec: LOCAL-3
+TEST(FrontEnd, endsAtRestWhereTheGuideMeetsTheFlightBounds) {
+  const LocalGrid grid = gridInBounds(Vec3(10, 1.0, 1));
+  // A target 0.4 m from the bound: reached (a trajectory comes to rest there, nothing needs room beyond it).
+  const auto to_target = frontEndPath(grid, Vec3(10, 1.0, 1), {Vec3(10, 0.4, 1)}, FrontEndConfig{}).value();
+  EXPECT_TRUE(to_target.reaches_guide_end);
+  EXPECT_EQ(to_target.points.back(), Vec3(10, 0.4, 1));
+  // A guide that leaves the bounds: it ends, not cut, half a cell inside the window's face.
+  const auto out = frontEndPath(grid, Vec3(10, 1.0, 1), {Vec3(10, -1, 1)}, FrontEndConfig{}).value();
+  EXPECT_FALSE(out.cut);
+  EXPECT_FALSE(out.reaches_guide_end);
+  EXPECT_NEAR(out.points.back().y(), grid.window().min().y() + 0.05, 1e-9);
+}
+
+// spec: LOCAL-3
+TEST(FrontEnd, aTargetBesideAWallMovesToTheNearestFreePoint) {
+  // The guide runs along a wall 0.12 m away and ends beside it: the end moves out from the wall (within
+  // goal_shift_m), not back along the guide, which stays as near the wall for a metre.
+  std::vector<Vec3> wall;
+  scene::addWallX(wall, 2.12, -1.0, 1.0, -0.5, 0.5);
+  const Vec3 start(2.0, -2.0, 0.0), target(2.0, 0.0, 0.0);
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  ASSERT_TRUE(grid.build(scene::frameAt(start, wall)).ok());
+  const FrontEndConfig cfg;
+  ASSERT_FALSE(grid.free(target, cfg.margin_m));
+  const auto r = frontEndPath(grid, start, {start, target}, cfg);
+  ASSERT_TRUE(r.ok()) << r.error().describe();
+  EXPECT_FALSE(r.value().cut);
+  EXPECT_LE((r.value().points.back() - target).norm(), cfg.goal_shift_m + 1e-9);
+  EXPECT_TRUE(grid.free(r.value().points.back(), cfg.margin_m));
+}
+
+// spec: LOCAL-3
+TEST(FrontEnd, anEndAtRestMovesAwayFromANearSurface) {
+  // A target 0.32 m before a surface is free (bound 0.27 m) but without goal_margin_m: a visit there would find
+  // every corridor of the vehicle's width along the surface blocked. The end moves to where it has the margin.
+  std::vector<Vec3> pts;
+  scene::addPatch(pts, Vec3(1.82, 0, 0));
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  const FrontEndConfig cfg;
+  const Vec3 target(1.5, 0, 0);
+  ASSERT_TRUE(grid.free(target, cfg.margin_m));
+  ASSERT_FALSE(grid.free(target, cfg.goal_margin_m));
+  const FrontEndPath p = frontEndPath(grid, Vec3::Zero(), {Vec3::Zero(), target}, cfg).value();
+  EXPECT_FALSE(p.cut);
+  EXPECT_FALSE(p.reaches_guide_end);
+  EXPECT_GT((p.points.back() - target).norm(), 0.0);
+  EXPECT_LE((p.points.back() - target).norm(), cfg.goal_shift_m + 1e-9);
+  EXPECT_TRUE(grid.free(p.points.back(), cfg.goal_margin_m));
 }
 
 // spec: LOCAL-3

@@ -183,6 +183,17 @@ TEST(LocalPlanner, staysInsideTheFlightBounds) {
   ASSERT_TRUE(r.value().certificate.ok);
   for (double t = 0; t <= r.value().trajectory.endTime(); t += 0.01)
     EXPECT_TRUE(bounds.contains(r.value().trajectory.position(t)));
+  // Flown frame by frame, as far towards the guide as the window allows: to rest half a cell inside its corner.
+  Trajectory flown = r.value().trajectory;
+  for (int k = 1; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    const VehicleState at{t, flown.position(t), flown.velocity(t), flown.acceleration(t)};
+    const auto next = lp.plan(scene::frameAt(at.p, {}, 0.0, t), at, {s.p, Vec3(-3, -3, 1)}, true, bounds);
+    ASSERT_TRUE(next.ok() && next.value().certificate.ok);
+    flown = next.value().trajectory;
+  }
+  const Vec3 corner = lp.grid().window().min() + Vec3::Constant(0.05);
+  EXPECT_NEAR((flown.endPosition() - Vec3(corner.x(), corner.y(), 1.0)).norm(), 0.0, 1e-6);
 }
 
 // spec: LOCAL-6
@@ -195,4 +206,20 @@ TEST(LocalPlanner, levelFlightInALowWindowReachesTheTarget) {
   EXPECT_TRUE(p.certificate.ok);
   EXPECT_FALSE(p.stats.failed);
   EXPECT_NEAR((p.trajectory.endPosition() - Vec3(11.5, 10, 1)).norm(), 0.0, 1e-6);
+}
+
+// spec: LOCAL-6
+TEST(LocalPlanner, aPlanEndingAtRestShortOfTheTargetIsReplannedOnceItEnds) {
+  LocalPlanner lp = makePlanner(trajopt::Backend::NLopt);
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(20, 20, 2));
+  const VehicleState s{0.0, Vec3(10, 1.0, 1), Vec3::Zero(), Vec3::Zero()};
+  const std::vector<Vec3> guide{Vec3(10, -1, 1)};  // leaves the flight bounds
+  const LocalPlan first = lp.plan(scene::frameAt(s.p, {}), s, guide, true, bounds).value();
+  ASSERT_TRUE(first.certificate.ok);
+  const double t_end = first.trajectory.endTime();
+  const VehicleState mid{0.5 * t_end, first.trajectory.position(0.5 * t_end), first.trajectory.velocity(0.5 * t_end),
+                         first.trajectory.acceleration(0.5 * t_end)};
+  EXPECT_TRUE(lp.plan(scene::frameAt(mid.p, {}, 0.0, mid.t), mid, guide, true, bounds).value().stats.fast_path);
+  const VehicleState after{t_end + 0.1, first.trajectory.endPosition(), Vec3::Zero(), Vec3::Zero()};
+  EXPECT_FALSE(lp.plan(scene::frameAt(after.p, {}, 0.0, after.t), after, guide, true, bounds).value().stats.fast_path);
 }

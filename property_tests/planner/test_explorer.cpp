@@ -63,3 +63,38 @@ TEST(Explorer, anEdgeFoundBlockedInFlightIsNotPlannedAgain) {
   EXPECT_NE(ex.target(), blocked_target);
   EXPECT_EQ(ex.graph().waypointCount(), 1u);
 }
+
+// spec: EXPL-6
+TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
+  // The frontier furthest north lies 0.1 m inside the flight bounds' north face, nearer to it than the local
+  // grid's usable window reaches (0.25 m), and the way to it from the frontier visited before runs along that face
+  // and a little outward. Guided to the nearest point the local planner can reach (within reach_radius of the
+  // frontier) the vehicle visits it; guided to the frontier itself it would stand at the window's face with no
+  // way ahead until its attempts ran out.
+  ExplorerConfig cfg;
+  cfg.local_motion = LocalMotion::Optimised;
+  cfg.correction_range = 0.0;
+  NodeId north;
+  Vec3 north_W = Vec3::Constant(-1e9);
+  {
+    Explorer probe = Explorer::create(cfg, noClock).value();
+    ASSERT_TRUE(probe.step(frameAt(0.0, Vec3::Zero(), std::nullopt)).ok());
+    for (NodeId f : probe.graph().frontierIds())
+      if (const Vec3& p = probe.graph().find(f)->position_W; p.y() > north_W.y()) {
+        north = f;
+        north_W = p;
+      }
+  }
+  ASSERT_TRUE(north.valid());
+  cfg.graph.bounds = Box{Vec3(-6, -6, -1), Vec3(6, north_W.y() + 0.1, 1)};
+  Explorer ex = Explorer::create(cfg, noClock).value();
+  ASSERT_TRUE(ex.step(frameAt(0.0, Vec3::Zero(), std::nullopt)).ok());
+  ASSERT_EQ(ex.graph().find(north)->position_W, north_W);
+  const auto open = [&] { return ex.graph().find(north) && ex.graph().find(north)->type == NodeType::Frontier; };
+  for (int k = 1; k < 3000 && open(); ++k) {
+    const double t = 0.1 * k;
+    ASSERT_TRUE(ex.step(frameAt(t, ex.trajectory().position(t), std::nullopt)).ok());
+  }
+  ASSERT_NE(ex.graph().find(north), nullptr) << "removed, not visited";
+  EXPECT_EQ(ex.graph().find(north)->type, NodeType::Waypoint);
+}
