@@ -123,6 +123,7 @@ void Explorer::planLocal(const Frame& frame, double t, Step& out) {
   if (st.failed) ++stats_.optimiser_failures;
   if (st.fallback == Fallback::Follower) ++stats_.fallback_follower;
   if (st.fallback == Fallback::Stop) ++stats_.fallback_stop;
+  if (st.fallback == Fallback::Escape) ++stats_.fallback_escape;
   if (lp.certificate.ok) {
     stats_.certified_max_speed = std::max(stats_.certified_max_speed, lp.certificate.max_speed);
     stats_.certified_max_acc = std::max(stats_.certified_max_acc, lp.certificate.max_acc);

@@ -63,6 +63,7 @@ struct ExplorerStats {
   std::size_t optimiser_failures = 0;  ///< calls where no optimised trajectory passed the certificate
   std::size_t fallback_follower = 0;   ///< of which flew the follower fallback
   std::size_t fallback_stop = 0;       ///< of which stopped
+  std::size_t fallback_escape = 0;     ///< of which left the inflated obstacle the vehicle stood in
   std::size_t rrt_uses = 0;            ///< calls whose front end needed RRT-Connect
   double certified_max_speed = 0.0;    ///< over the certificates of the trajectories flown
   double certified_max_acc = 0.0;

@@ -81,7 +81,8 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
     j["trajectory"]["local_plans"] = st.local_plans;
     j["trajectory"]["local_replans"] = st.local_replans;
     j["trajectory"]["optimiser_failures"] = st.optimiser_failures;
-    j["trajectory"]["fallbacks"] = {{"follower", st.fallback_follower}, {"stop", st.fallback_stop}};
+    j["trajectory"]["fallbacks"] = {
+        {"follower", st.fallback_follower}, {"stop", st.fallback_stop}, {"escape", st.fallback_escape}};
     j["trajectory"]["rrt_uses"] = st.rrt_uses;
   }
   return j;

@@ -42,6 +42,7 @@ Status FrontEndConfig::validate() const {
   if (!(std::isfinite(window_edge_m) && window_edge_m >= 0.0))
     return Error{"must be finite and ≥ 0", "front_end.window_edge_m"};
   if (!(std::isfinite(margin_m) && margin_m >= 0.0)) return Error{"must be finite and ≥ 0", "front_end.margin_m"};
+  if (!(std::isfinite(escape_m) && escape_m >= 0.0)) return Error{"must be finite and ≥ 0", "front_end.escape_m"};
   if (!(std::isfinite(goal_shift_m) && goal_shift_m >= 0.0))
     return Error{"must be finite and ≥ 0", "front_end.goal_shift_m"};
   if (!(std::isfinite(goal_margin_m) && goal_margin_m >= margin_m))
@@ -103,12 +104,46 @@ std::optional<Vec3> nearestRingPoint(const LocalGrid& grid, const Vec3& c, doubl
 
 }  // namespace
 
+std::optional<Vec3> escapePoint(const LocalGrid& grid, const Vec3& start, const Vec3& toward,
+                                const FrontEndConfig& cfg) {
+  const double at_start = grid.clearanceBound(start);
+  if (!(at_start > 0.0)) return std::nullopt;
+  const double floor = std::min(at_start, grid.config().vehicle_radius);
+  const auto no_nearer = [&](const Vec3& p) { return grid.clearanceBound(p) >= floor; };
+  const Vec3 preferred = (toward - start).norm() > 1e-9 ? Vec3((toward - start).normalized()) : Vec3::UnitX();
+  std::vector<Vec3> directions = levelDirections();
+  directions.push_back(Vec3::UnitZ());
+  directions.push_back(-Vec3::UnitZ());
+  return nearestRingPoint(
+      grid, start, cfg.escape_m, directions,
+      [&](const Vec3& e) {
+        return grid.free(e, cfg.margin_m) &&
+               ompl_front::segmentValid(start, e, no_nearer, 0.5 * grid.config().resolution);
+      },
+      [&](const Vec3& e) { return -(e - start).dot(preferred); });
+}
+
 Result<FrontEndPath> frontEndPath(const LocalGrid& grid, const Vec3& start, const std::vector<Vec3>& guide,
                                   const FrontEndConfig& cfg) {
   OMNITOPO_EXPECTS("LOCAL-3", cfg.validate().ok() && !guide.empty());
   auto free = [&](const Vec3& p) { return grid.free(p, cfg.margin_m); };
   const std::vector<Vec3> joined = joinGuide(start, guide);
-  if (!free(start)) return Error{"the vehicle's position is not free in the local grid", "front_end.start"};
+  if (!free(start)) {
+    // Too near an obstacle to plan with the margin, but not inside the inflated one: straight out first (a
+    // start inside it is the local planner's to handle: no certified trajectory starts there).
+    const std::optional<Vec3> out_of = grid.free(start) ? escapePoint(grid, start, joined[1], cfg) : std::nullopt;
+    if (!out_of) return Error{"the vehicle's position is not free in the local grid", "front_end.start"};
+    auto rest = frontEndPath(grid, *out_of, guide, cfg);
+    if (!rest.ok()) return rest.error();
+    FrontEndPath out = std::move(rest).value();
+    out.points.insert(out.points.begin(), start);
+    out.escaped = true;
+    OMNITOPO_ENSURES("LOCAL-3",
+                     free(out.points[1]) && ompl_front::segmentValid(
+                                                start, out.points[1], [&](const Vec3& p) { return grid.free(p); },
+                                                0.5 * grid.config().resolution));
+    return out;
+  }
   FrontEndPath out;
   out.points.push_back(start);
   out.reaches_guide_end = true;

@@ -18,6 +18,7 @@ struct FrontEndConfig {
   double window_edge_m = 0.9;   ///< and where less than this is left ahead inside the window (room to brake from
                                 ///< 1.8 m/s, along the direction of travel only), metres
   double margin_m = 0.05;       ///< free means clearance ≥ vehicle radius + margin_m, metres
+  double escape_m = 0.3;        ///< a start free only without the margin is left straight, up to this far, metres
   double goal_shift_m = 0.25;   ///< an end at rest without goal_margin_m moves up to this far to one with it (or,
                                 ///< when not free, to a free one), metres; less than the explorer's reach_radius
   double goal_margin_m = 0.15;  ///< the margin an end at rest wants (a visit there needs corridors of 0.25 m)
@@ -32,13 +33,23 @@ struct FrontEndPath {
   bool reaches_guide_end = false;  ///< the last point is the guide's last point (not cut, not pulled back)
   bool cut = false;                ///< cut by the horizon or the window: its end has room to brake beyond it
   bool used_rrt = false;           ///< a blocked segment was replaced by an RRT-Connect path
+  bool escaped = false;            ///< the start was free only without the margin: the first segment leads out
 };
 
 /// [start, guide[k+1], ..., guide.back()] where segment k of the guide is the one nearest start (a guide of one
 /// point: [start, guide[0]]); repeated points dropped. Precondition: guide not empty.
 std::vector<Vec3> joinGuide(const Vec3& start, const std::vector<Vec3>& guide);
 
-/// Error when start is not free, no point of the clipped guide is free, or RRT-Connect finds no way.
+/// The nearest point (half-cell steps up to cfg.escape_m, 16 level directions and straight up and down; the
+/// one furthest towards `toward` on a ring) that is free with the margin and joined to start by a segment whose
+/// clearanceBound is at least min(vehicle_radius, clearanceBound(start)) (never nearer an obstacle than start
+/// when it is inside the inflated obstacle); nullopt when there is none or start is in an occupied cell's bound.
+std::optional<Vec3> escapePoint(const LocalGrid& grid, const Vec3& start, const Vec3& toward,
+                                const FrontEndConfig& cfg);
+
+/// The path starts with a segment to escapePoint when start is free only without the margin. Error when start
+/// is not free without the margin or has no escape, no point of the clipped guide is free, or RRT-Connect finds
+/// no way.
 Result<FrontEndPath> frontEndPath(const LocalGrid& grid, const Vec3& start, const std::vector<Vec3>& guide,
                                   const FrontEndConfig& cfg);
 

@@ -123,6 +123,29 @@ void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path
   out.stats.fallback = Fallback::Stop;
 }
 
+bool LocalPlanner::escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const {
+  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
+  const Vec3 from = stop.endPosition();
+  const std::optional<Vec3> to = escapePoint(grid_, from, joinGuide(from, guide)[1], cfg_.front_end);
+  if (!to) return false;
+  auto out_of =
+      Trajectory::restToRest({from, *to}, stop.endTime(), cfg_.follower_speed_fraction * cfg_.v_max, cfg_.a_max);
+  if (!out_of.ok()) return false;
+  const Trajectory t = stop.then(out_of.value());
+  const Certificate c = certify(t, grid_, cc, s.t);
+  // Everything but the clearance, which may not fall below the start's (the certificate's own minimum).
+  const double at_start = grid_.clearanceBound(s.p);
+  if (!(c.inside_window && c.max_speed <= cc.v_max * (1.0 + 1e-9) && c.max_acc <= cc.a_max * (1.0 + 1e-9) &&
+        c.min_clearance_m >= std::min(at_start, grid_.clearanceBound(from)) - 1e-12))
+    return false;
+  out.trajectory = t;
+  out.certificate = c;
+  out.stats.failed = true;
+  out.stats.fallback = Fallback::Escape;
+  return true;
+}
+
 Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
                                      bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W) {
   if (!(std::isfinite(state.t) && state.p.allFinite() && state.v.allFinite() && state.a.allFinite()))
@@ -167,7 +190,7 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
   auto front = frontEndPath(grid_, state.p, guide_W, cfg_.front_end);
   out.stats.front_end_ms = (clock_() - t_front) * 1e3;
   if (!front.ok()) {
-    fallBack(state, {}, out);
+    if (front.error().where != "front_end.start" || !escape(state, guide_W, out)) fallBack(state, {}, out);
     return finish(out);
   }
   out.front_path = front.value().points;

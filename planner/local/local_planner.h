@@ -30,6 +30,9 @@
 // stats.failed, the planner already fell back (stats.fallback):
 //   Follower: brake to rest, then the straight-segment follower (Trajectory::restToRest) along the front-end
 //             path at follower_speed_fraction * v_max, used only when it passes the certificate;
+//   Escape:   the start is inside the inflated obstacle (0 < clearance bound < radius, depth noise near a
+//             surface): brake, then straight out at the Follower's speed to the nearest point free with the
+//             margin, never nearer an obstacle than the start; its certificate is reported as it is (not ok);
 //   Stop:     brake to rest at a_max along the current velocity (hold when at rest); its certificate is
 //             reported as it is (ok may be false: the start is inside an inflated obstacle, say) and the caller
 //             should re-plan on the next frame (the explorer's attempt counting then applies).
@@ -84,6 +87,8 @@ enum class Fallback {
   None,
   Follower,  ///< brake, then the straight-segment follower along the front-end path (certified)
   Stop,      ///< brake to rest (certificate as it is)
+  Escape,    ///< start inside the inflated obstacle: brake, then straight out to escapePoint, never nearer an
+             ///< obstacle than the start (certificate as it is: its clearance is the start's, below the radius)
 };
 
 /// Counts and times of one call.
@@ -132,6 +137,8 @@ class LocalPlanner {
   std::optional<Trajectory> optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
                                      double time_scale, LocalPlanStats& stats);
   void fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const;
+  // The Escape fallback into out; false when there is no escape point or the motion to it is not acceptable.
+  bool escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const;
 
   LocalPlannerConfig cfg_;
   LocalGrid grid_;

@@ -161,6 +161,30 @@ TEST(FrontEnd, anEndAtRestMovesAwayFromANearSurface) {
 }
 
 // spec: LOCAL-3
+TEST(FrontEnd, aStartFreeOnlyWithoutTheMarginLeadsStraightOut) {
+  // A surface 0.23 m ahead: the start's bound (0.17 m) is above the radius but below radius + margin.
+  std::vector<Vec3> pts;
+  scene::addPatch(pts, Vec3(0.23, 0, 0));
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  const FrontEndConfig cfg;
+  ASSERT_TRUE(grid.free(Vec3::Zero()));
+  ASSERT_FALSE(grid.free(Vec3::Zero(), cfg.margin_m));
+  const auto r = frontEndPath(grid, Vec3::Zero(), {Vec3(0, -2, 0)}, cfg);
+  ASSERT_TRUE(r.ok()) << r.error().describe();
+  const FrontEndPath& p = r.value();
+  EXPECT_TRUE(p.escaped);
+  EXPECT_EQ(p.points.front(), Vec3::Zero());
+  EXPECT_LE(p.points[1].norm(), cfg.escape_m + 1e-9);
+  EXPECT_TRUE(grid.free(p.points[1], cfg.margin_m));
+  EXPECT_TRUE(ompl_front::segmentValid(
+      p.points[0], p.points[1], [&](const Vec3& q) { return grid.free(q); }, 0.05));
+  const auto free = [&](const Vec3& q) { return grid.free(q, cfg.margin_m); };
+  for (std::size_t k = 1; k + 1 < p.points.size(); ++k)
+    EXPECT_TRUE(ompl_front::segmentValid(p.points[k], p.points[k + 1], free, 0.05));
+}
+
+// spec: LOCAL-3
 TEST(FrontEnd, startInsideAnObstacleIsAnError) {
   LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
   std::vector<Vec3> pts;

@@ -38,7 +38,7 @@ void checkPlan(const LocalPlanner& lp, const LocalPlan& plan, const VehicleState
   const Certificate again = certify(plan.trajectory, lp.grid(), CertificateConfig{cfg.v_max, cfg.a_max, 0.01}, s.t);
   RC_ASSERT(again.ok == plan.certificate.ok);
   if (!plan.certificate.ok) {
-    RC_ASSERT(plan.stats.fallback == Fallback::Stop);
+    RC_ASSERT(plan.stats.fallback == Fallback::Stop || plan.stats.fallback == Fallback::Escape);
     return;
   }
   RC_ASSERT((plan.trajectory.velocity(s.t) - s.v).norm() < 1e-6 || plan.stats.failed);
@@ -222,4 +222,26 @@ TEST(LocalPlanner, aPlanEndingAtRestShortOfTheTargetIsReplannedOnceItEnds) {
   EXPECT_TRUE(lp.plan(scene::frameAt(mid.p, {}, 0.0, mid.t), mid, guide, true, bounds).value().stats.fast_path);
   const VehicleState after{t_end + 0.1, first.trajectory.endPosition(), Vec3::Zero(), Vec3::Zero()};
   EXPECT_FALSE(lp.plan(scene::frameAt(after.p, {}, 0.0, after.t), after, guide, true, bounds).value().stats.fast_path);
+}
+
+// spec: LOCAL-6 LOCAL-7
+TEST(LocalPlanner, startInsideTheInflatedObstacleEscapesNeverNearer) {
+  // A surface 0.13 m ahead: the start's bound (0.08 m) is below the radius, but the vehicle is in no cell.
+  for (auto backend : {trajopt::Backend::NLopt, trajopt::Backend::Ipopt}) {
+    LocalPlanner lp = makePlanner(backend);
+    std::vector<Vec3> pts;
+    scene::addPatch(pts, Vec3(0.13, 0, 0));
+    const VehicleState s{1.0, Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    const LocalPlan p = lp.plan(scene::frameAt(Vec3::Zero(), pts, 0.0, 1.0), s, {Vec3(2, 0, 0)}, true).value();
+    const double at_start = lp.grid().clearanceBound(s.p);
+    ASSERT_GT(at_start, 0.0);
+    ASSERT_LT(at_start, lp.config().grid.vehicle_radius);
+    EXPECT_TRUE(p.stats.failed);
+    EXPECT_EQ(p.stats.fallback, Fallback::Escape);
+    EXPECT_FALSE(p.certificate.ok);
+    EXPECT_GE(p.certificate.min_clearance_m, at_start - 1e-12);
+    EXPECT_LE(p.certificate.max_speed, lp.config().v_max);
+    EXPECT_TRUE(lp.grid().free(p.trajectory.endPosition(), lp.config().front_end.margin_m));
+    EXPECT_LE(p.trajectory.endPosition().norm(), lp.config().front_end.escape_m + 1e-9);
+  }
 }
