@@ -6,6 +6,7 @@ target_link_libraries(omnitopo_trajectory PUBLIC omnitopo_core)
 add_library(omnitopo_planner STATIC
   explorer.cpp
   global_planner.cpp
+  guide_progress.cpp
   graph_search.cpp
 )
 target_link_libraries(omnitopo_planner PUBLIC omnitopo_core omnitopo_atsp omnitopo_trajectory omnitopo_local)

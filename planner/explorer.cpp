@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/guide_progress.h"
+
 namespace omnitopo::planner {
 
 ExplorerConfig ExplorerConfig::paperLiteral() {
@@ -82,8 +84,8 @@ Result<Explorer> Explorer::create(const ExplorerConfig& config, std::function<do
   return Explorer(cfg, std::move(g).value(), std::move(local), std::move(clock));
 }
 
-bool Explorer::onFinalLeg(const Vec3& position, double t) const {
-  if (local_) return guide_.size() < 2 || remainingAlong(guide_, position).second + 2 == guide_.size();
+bool Explorer::onFinalLeg(double t) const {
+  if (local_) return guide_next_ + 1 >= guide_.size();
   return !arrivals_.empty() && arrivals_.back().second == target_ &&
          (arrivals_.size() == 1 || arrivals_[arrivals_.size() - 2].first <= t);
 }
@@ -112,7 +114,10 @@ void Explorer::planLocal(const Frame& frame, double t, Step& out) {
                            moving ? trajectory_.acceleration(t) : Vec3::Zero()};
   std::optional<Eigen::AlignedBox3d> bounds;
   if (cfg_.graph.bounds) bounds = Eigen::AlignedBox3d(cfg_.graph.bounds->min, cfg_.graph.bounds->max);
-  auto r = local_->plan(frame, state, guide_, true, bounds);
+  // The rest of the node path from where the vehicle starts: the local planner joins it at its first leg.
+  local_guide_.assign(1, state.p);
+  local_guide_.insert(local_guide_.end(), guide_.begin() + static_cast<std::ptrdiff_t>(guide_next_), guide_.end());
+  auto r = local_->plan(frame, state, local_guide_, true, bounds);
   // The frame and the guide were checked already: an Error here is a bug, not bad data.
   OMNITOPO_ENSURES("EXPL-6", r.ok());
   const LocalPlan& lp = r.value();
@@ -258,7 +263,10 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
     target_ = gp->target;
     invalid_streak_ = 0;
     blocked_streak_ = 0;
-    progress_best_ = remainingAlong(guide_, position).first;
+    // The first leg is the one nearest the vehicle (the path starts at the planning origin, which may lie
+    // behind it); later ones are passed in order.
+    guide_next_ = firstNextNode(guide_, position);
+    progress_best_ = remainingFrom(guide_, position, guide_next_);
     progress_time_ = t;
     out.command.replanned = true;
     planLocal(frame, t, out);
@@ -336,7 +344,8 @@ Result<Step> Explorer::step(const Frame& frame) {
       need_plan = true;
     } else {
       if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
-      if (onFinalLeg(position, t) && dist < cfg_.correction_range) {
+      if (local_) guide_next_ = passNodes(guide_, position, guide_next_);
+      if (onFinalLeg(t) && dist < cfg_.correction_range) {
         auto check = graph_.checkTarget(target_, position, D);
         OMNITOPO_ENSURES("EXPL-2", check.ok());
         invalid_streak_ = check.value() == TargetCheck::Invalid ? invalid_streak_ + 1 : 0;
@@ -350,7 +359,8 @@ Result<Step> Explorer::step(const Frame& frame) {
         }
       }
       if (!need_plan) {
-        const double remaining = remainingAlong(guide_, position).first;
+        const double remaining =
+            local_ ? remainingFrom(guide_, position, guide_next_) : remainingAlong(guide_, position).first;
         if (remaining < progress_best_ - 0.05) {
           progress_best_ = remaining;
           progress_time_ = t;
@@ -382,7 +392,7 @@ Result<Step> Explorer::step(const Frame& frame) {
   OMNITOPO_ENSURES("EXPL-1", !finished_ || graph_.frontierCount() == 0);
   out.memory.graph = graph_.bytes() + blocked_edges_.bytes();
   out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]) +
-                          guide_.capacity() * sizeof(Vec3) + (local_ ? local_->bytes() : 0);
+                          (guide_.capacity() + local_guide_.capacity()) * sizeof(Vec3) + (local_ ? local_->bytes() : 0);
   out.timing.total_ms = (clock_() - t_begin) * 1e3;
   return out;
 }

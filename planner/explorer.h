@@ -95,7 +95,7 @@ class Explorer : public ExplorationPolicy {
   void planLocal(const Frame& frame, double t, Step& out);
   // p_W moved into the part of the flight bounds the local planner's window can use (optimised motion).
   Vec3 reachableByLocal(const Vec3& p_W) const;
-  bool onFinalLeg(const Vec3& position, double t) const;
+  bool onFinalLeg(double t) const;
   bool blockedAhead(const Frame& frame, const Vec3& position, double t) const;
   void failAttempt(NodeId target);
   void avoidLegAt(double t);
@@ -106,6 +106,8 @@ class Explorer : public ExplorationPolicy {
   std::function<double()> clock_;
   std::optional<LocalPlanner> local_;  // set for optimised motion
   std::vector<Vec3> guide_;            // the node path to the target, world frame (optimised motion)
+  std::size_t guide_next_ = 0;         // the guide node the vehicle flies to next (passNodes; optimised motion)
+  std::vector<Vec3> local_guide_;      // what the local planner is given: the vehicle, then guide_[guide_next_..]
   double progress_best_ = 0.0;         // least distance to the target since it was chosen
   double progress_time_ = 0.0;         // when it last shrank by progress_step
   NodeId current_;                     // the last node the vehicle stood at (visited or passed)
