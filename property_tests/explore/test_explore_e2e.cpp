@@ -28,7 +28,9 @@ struct Outcome {
 class BlindWedge : public planner::ExplorationPolicy {
  public:
   BlindWedge(planner::ExplorationPolicy& inner, double bearing_deg, double half_deg, int frames)
-      : inner_(inner), bearing_(bearing_deg * std::numbers::pi / 180), half_(half_deg * std::numbers::pi / 180),
+      : inner_(inner),
+        bearing_(bearing_deg * std::numbers::pi / 180),
+        half_(half_deg * std::numbers::pi / 180),
         frames_(frames) {}
   Result<planner::Step> step(const Frame& frame) override {
     if (seen_++ >= frames_) return inner_.step(frame);
