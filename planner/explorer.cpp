@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/guide_progress.h"
+
 namespace omnitopo::planner {
 
 ExplorerConfig ExplorerConfig::paperLiteral() {
@@ -82,10 +84,24 @@ Result<Explorer> Explorer::create(const ExplorerConfig& config, std::function<do
   return Explorer(cfg, std::move(g).value(), std::move(local), std::move(clock));
 }
 
-bool Explorer::onFinalLeg(const Vec3& position, double t) const {
-  if (local_) return guide_.size() < 2 || remainingAlong(guide_, position).second + 2 == guide_.size();
+bool Explorer::onFinalLeg(double t) const {
+  if (local_) return guide_next_ + 1 >= guide_.size();
   return !arrivals_.empty() && arrivals_.back().second == target_ &&
          (arrivals_.size() == 1 || arrivals_[arrivals_.size() - 2].first <= t);
+}
+
+Vec3 Explorer::reachableByLocal(const Vec3& p_W) const {
+  if (!cfg_.graph.bounds) return p_W;
+  // The local grid's usable window keeps faceMargin() inside the flight bounds, and the front end lets a
+  // trajectory come to rest half a cell further in: a node nearer a face than that is flown to the nearest point
+  // there (within reach_radius of it while the margin is less, so that it is still visited).
+  const double margin = cfg_.local.grid.faceMargin() + 0.5 * cfg_.local.grid.resolution;
+  const Vec3 lo = cfg_.graph.bounds->min + Vec3::Constant(margin);
+  const Vec3 hi = cfg_.graph.bounds->max - Vec3::Constant(margin);
+  Vec3 q = p_W;
+  for (int d = 0; d < 3; ++d)
+    if (lo[d] <= hi[d]) q[d] = std::clamp(q[d], lo[d], hi[d]);
+  return q;
 }
 
 void Explorer::planLocal(const Frame& frame, double t, Step& out) {
@@ -98,7 +114,10 @@ void Explorer::planLocal(const Frame& frame, double t, Step& out) {
                            moving ? trajectory_.acceleration(t) : Vec3::Zero()};
   std::optional<Eigen::AlignedBox3d> bounds;
   if (cfg_.graph.bounds) bounds = Eigen::AlignedBox3d(cfg_.graph.bounds->min, cfg_.graph.bounds->max);
-  auto r = local_->plan(frame, state, guide_, true, bounds);
+  // The rest of the node path from where the vehicle starts: the local planner joins it at its first leg.
+  local_guide_.assign(1, state.p);
+  local_guide_.insert(local_guide_.end(), guide_.begin() + static_cast<std::ptrdiff_t>(guide_next_), guide_.end());
+  auto r = local_->plan(frame, state, local_guide_, true, bounds);
   // The frame and the guide were checked already: an Error here is a bug, not bad data.
   OMNITOPO_ENSURES("EXPL-6", r.ok());
   const LocalPlan& lp = r.value();
@@ -109,6 +128,7 @@ void Explorer::planLocal(const Frame& frame, double t, Step& out) {
   if (st.failed) ++stats_.optimiser_failures;
   if (st.fallback == Fallback::Follower) ++stats_.fallback_follower;
   if (st.fallback == Fallback::Stop) ++stats_.fallback_stop;
+  if (st.fallback == Fallback::Escape) ++stats_.fallback_escape;
   if (lp.certificate.ok) {
     stats_.certified_max_speed = std::max(stats_.certified_max_speed, lp.certificate.max_speed);
     stats_.certified_max_acc = std::max(stats_.certified_max_acc, lp.certificate.max_acc);
@@ -140,8 +160,10 @@ bool Explorer::blockedAhead(const Frame& frame, const Vec3& position, double t) 
   if (!arc) return false;
   Vec3 piece_end = arc->end();
   for (const Arc& a : trajectory_.arcs())
-    if (a.t_start >= arc->t_start && a.direction == arc->direction) piece_end = a.end();
-    else if (a.t_start > arc->t_start) break;
+    if (a.t_start >= arc->t_start && a.direction == arc->direction)
+      piece_end = a.end();
+    else if (a.t_start > arc->t_start)
+      break;
   const double ahead = std::min(cfg_.blocked_lookahead, (piece_end - position).norm());
   if (ahead <= 1e-6) return false;
   // Judged in the vehicle's own height band, not the graph's: what passes over or under the body is no block.
@@ -178,8 +200,8 @@ NodeId Explorer::planningOrigin(const Descriptor& D, const Vec3& position) const
     if (n->type != NodeType::Waypoint) continue;
     const double d = (n->position_W - position).norm();
     if (best.valid() && d >= best_d) continue;
-    if (sightLine(D, graph_.geometry(), position, n->position_W, cfg_.graph.descriptor.height,
-                  cfg_.graph.visibility) == Sight::Clear) {
+    if (sightLine(D, graph_.geometry(), position, n->position_W, cfg_.graph.descriptor.height, cfg_.graph.visibility) ==
+        Sight::Clear) {
       best = id;
       best_d = d;
     }
@@ -215,8 +237,8 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
   const Vec3 expected_v = moving ? trajectory_.velocity(t) : Vec3::Zero();
   atsp::Options opt;
   opt.now_s = clock_;
-  auto gp = graph_.frontierCount() == 0 ? std::nullopt
-                                        : planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
+  auto gp =
+      graph_.frontierCount() == 0 ? std::nullopt : planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
   if (!gp && graph_.frontierCount() > 0) {
     // Every frontier left is cut off by blocked edges (EXPL-3): unreachable, removed and counted.
     for (NodeId f : graph_.frontierIds()) {
@@ -237,11 +259,14 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
     dropTarget();
   } else if (local_) {
     guide_.clear();
-    for (NodeId id : gp->path.nodes) guide_.push_back(graph_.find(id)->position_W);
+    for (NodeId id : gp->path.nodes) guide_.push_back(reachableByLocal(graph_.find(id)->position_W));
     target_ = gp->target;
     invalid_streak_ = 0;
     blocked_streak_ = 0;
-    progress_best_ = remainingAlong(guide_, position).first;
+    // The first leg is the one nearest the vehicle (the path starts at the planning origin, which may lie
+    // behind it); later ones are passed in order.
+    guide_next_ = firstNextNode(guide_, position);
+    progress_best_ = remainingFrom(guide_, position, guide_next_);
     progress_time_ = t;
     out.command.replanned = true;
     planLocal(frame, t, out);
@@ -319,7 +344,8 @@ Result<Step> Explorer::step(const Frame& frame) {
       need_plan = true;
     } else {
       if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
-      if (onFinalLeg(position, t) && dist < cfg_.correction_range) {
+      if (local_) guide_next_ = passNodes(guide_, position, guide_next_);
+      if (onFinalLeg(t) && dist < cfg_.correction_range) {
         auto check = graph_.checkTarget(target_, position, D);
         OMNITOPO_ENSURES("EXPL-2", check.ok());
         invalid_streak_ = check.value() == TargetCheck::Invalid ? invalid_streak_ + 1 : 0;
@@ -333,7 +359,8 @@ Result<Step> Explorer::step(const Frame& frame) {
         }
       }
       if (!need_plan) {
-        const double remaining = remainingAlong(guide_, position).first;
+        const double remaining =
+            local_ ? remainingFrom(guide_, position, guide_next_) : remainingAlong(guide_, position).first;
         if (remaining < progress_best_ - 0.05) {
           progress_best_ = remaining;
           progress_time_ = t;
@@ -365,7 +392,7 @@ Result<Step> Explorer::step(const Frame& frame) {
   OMNITOPO_ENSURES("EXPL-1", !finished_ || graph_.frontierCount() == 0);
   out.memory.graph = graph_.bytes() + blocked_edges_.bytes();
   out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]) +
-                          guide_.capacity() * sizeof(Vec3) + (local_ ? local_->bytes() : 0);
+                          (guide_.capacity() + local_guide_.capacity()) * sizeof(Vec3) + (local_ ? local_->bytes() : 0);
   out.timing.total_ms = (clock_() - t_begin) * 1e3;
   return out;
 }

@@ -123,6 +123,29 @@ void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path
   out.stats.fallback = Fallback::Stop;
 }
 
+bool LocalPlanner::escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const {
+  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
+  const Vec3 from = stop.endPosition();
+  const std::optional<Vec3> to = escapePoint(grid_, from, joinGuide(from, guide)[1], cfg_.front_end);
+  if (!to) return false;
+  auto out_of =
+      Trajectory::restToRest({from, *to}, stop.endTime(), cfg_.follower_speed_fraction * cfg_.v_max, cfg_.a_max);
+  if (!out_of.ok()) return false;
+  const Trajectory t = stop.then(out_of.value());
+  const Certificate c = certify(t, grid_, cc, s.t);
+  // Everything but the clearance, which may not fall below the start's (the certificate's own minimum).
+  const double at_start = grid_.clearanceBound(s.p);
+  if (!(c.inside_window && c.max_speed <= cc.v_max * (1.0 + 1e-9) && c.max_acc <= cc.a_max * (1.0 + 1e-9) &&
+        c.min_clearance_m >= std::min(at_start, grid_.clearanceBound(from)) - 1e-12))
+    return false;
+  out.trajectory = t;
+  out.certificate = c;
+  out.stats.failed = true;
+  out.stats.fallback = Fallback::Escape;
+  return true;
+}
+
 Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
                                      bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W) {
   if (!(std::isfinite(state.t) && state.p.allFinite() && state.v.allFinite() && state.a.allFinite()))
@@ -147,11 +170,11 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
     return std::move(plan);
   };
 
-  // Fast path: the last certified plan is for the same goal, is being flown, still has enough left, and still
-  // passes the certificate on this frame's grid.
+  // Fast path: the last certified plan is for the same goal, is being flown, still has enough left (or ends at
+  // rest where the front end ended and has not ended yet), and still passes the certificate on this frame's grid.
   if (kept_ && (kept_goal_ - guide_W.back()).norm() < 1e-6 && state.t >= kept_->startTime() &&
       (kept_->position(state.t) - state.p).norm() < 0.02 && (kept_->velocity(state.t) - state.v).norm() < 0.05 &&
-      (kept_final_ || kept_until_ - state.t >= cfg_.keep_min_remaining_s)) {
+      (kept_rest_ ? state.t < kept_->endTime() : kept_until_ - state.t >= cfg_.keep_min_remaining_s)) {
     const Certificate c = certify(*kept_, grid_, cc, state.t);
     out.stats.certify_ms = (clock_() - t_grid) * 1e3;
     if (c.ok) {
@@ -167,12 +190,14 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
   auto front = frontEndPath(grid_, state.p, guide_W, cfg_.front_end);
   out.stats.front_end_ms = (clock_() - t_front) * 1e3;
   if (!front.ok()) {
-    fallBack(state, {}, out);
+    if (front.error().where != "front_end.start" || !escape(state, guide_W, out)) fallBack(state, {}, out);
     return finish(out);
   }
   out.front_path = front.value().points;
   out.stats.used_rrt = front.value().used_rrt;
-  const bool rest = is_final_target && front.value().reaches_guide_end;
+  // Not cut: the path ends at the target (or a point beside it with room), or where the window or an obstacle
+  // ends the guide; nothing is flown beyond it.
+  const bool rest = is_final_target && !front.value().cut;
   const double t_field = clock_();
   // The field where the optimiser can go: around the front-end path, with room for the soft clearance (beyond
   // it the field may miss obstacles; the certificate reads the occupancy itself, not this field).
@@ -195,7 +220,7 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
     out.certificate = c;
     kept_ = *traj;
     kept_goal_ = guide_W.back();
-    kept_final_ = end_at_rest && rest;
+    kept_rest_ = end_at_rest && rest;
     kept_until_ =
         traj->pieces().empty() ? traj->endTime() : traj->pieces().back().t_start + traj->pieces().back().duration;
     return finish(out);

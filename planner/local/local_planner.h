@@ -30,6 +30,9 @@
 // stats.failed, the planner already fell back (stats.fallback):
 //   Follower: brake to rest, then the straight-segment follower (Trajectory::restToRest) along the front-end
 //             path at follower_speed_fraction * v_max, used only when it passes the certificate;
+//   Escape:   the start is inside the inflated obstacle (0 < clearance bound < radius, depth noise near a
+//             surface): brake, then straight out at the Follower's speed to the nearest point free with the
+//             margin, never nearer an obstacle than the start; its certificate is reported as it is (not ok);
 //   Stop:     brake to rest at a_max along the current velocity (hold when at rest); its certificate is
 //             reported as it is (ok may be false: the start is inside an inflated obstacle, say) and the caller
 //             should re-plan on the next frame (the explorer's attempt counting then applies).
@@ -80,7 +83,13 @@ struct VehicleState {
 };
 
 /// Which fallback was flown.
-enum class Fallback { None, Follower, Stop };
+enum class Fallback {
+  None,
+  Follower,  ///< brake, then the straight-segment follower along the front-end path (certified)
+  Stop,      ///< brake to rest (certificate as it is)
+  Escape,    ///< start inside the inflated obstacle: brake, then straight out to escapePoint, never nearer an
+             ///< obstacle than the start (certificate as it is: its clearance is the start's, below the radius)
+};
 
 /// Counts and times of one call.
 struct LocalPlanStats {
@@ -111,8 +120,9 @@ class LocalPlanner {
   static Result<LocalPlanner> create(const LocalPlannerConfig& cfg, std::function<double()> clock);
 
   /// Plan from `state` along `guide_W` (the global node path, ≥ 1 point) using only `frame`'s points; ends at
-  /// rest when the clipped guide ends at its last point and is_final_target. bounds_W: the flight volume, if
-  /// known. Error for bad input (non-finite state, empty or non-finite guide, bad pose); otherwise a plan.
+  /// rest when the front-end path is not cut (FrontEndPath::cut) and is_final_target. bounds_W: the flight
+  /// volume, if known. Error for bad input (non-finite state, empty or non-finite guide, bad pose); otherwise a
+  /// plan.
   Result<LocalPlan> plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
                          bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
 
@@ -127,6 +137,8 @@ class LocalPlanner {
   std::optional<Trajectory> optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
                                      double time_scale, LocalPlanStats& stats);
   void fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const;
+  // The Escape fallback into out; false when there is no escape point or the motion to it is not acceptable.
+  bool escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const;
 
   LocalPlannerConfig cfg_;
   LocalGrid grid_;
@@ -135,7 +147,7 @@ class LocalPlanner {
   std::optional<Trajectory> kept_;  // the last certified optimised plan
   Vec3 kept_goal_ = Vec3::Zero();   // the guide's last point it was planned for
   double kept_until_ = 0.0;         // when its optimised part ends (a braking tail may follow)
-  bool kept_final_ = false;         // it ends at rest at kept_goal_
+  bool kept_rest_ = false;          // it ends at rest where its front-end path ended (not cut)
 };
 
 }  // namespace omnitopo::planner

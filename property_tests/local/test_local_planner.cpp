@@ -38,7 +38,7 @@ void checkPlan(const LocalPlanner& lp, const LocalPlan& plan, const VehicleState
   const Certificate again = certify(plan.trajectory, lp.grid(), CertificateConfig{cfg.v_max, cfg.a_max, 0.01}, s.t);
   RC_ASSERT(again.ok == plan.certificate.ok);
   if (!plan.certificate.ok) {
-    RC_ASSERT(plan.stats.fallback == Fallback::Stop);
+    RC_ASSERT(plan.stats.fallback == Fallback::Stop || plan.stats.fallback == Fallback::Escape);
     return;
   }
   RC_ASSERT((plan.trajectory.velocity(s.t) - s.v).norm() < 1e-6 || plan.stats.failed);
@@ -183,4 +183,65 @@ TEST(LocalPlanner, staysInsideTheFlightBounds) {
   ASSERT_TRUE(r.value().certificate.ok);
   for (double t = 0; t <= r.value().trajectory.endTime(); t += 0.01)
     EXPECT_TRUE(bounds.contains(r.value().trajectory.position(t)));
+  // Flown frame by frame, as far towards the guide as the window allows: to rest half a cell inside its corner.
+  Trajectory flown = r.value().trajectory;
+  for (int k = 1; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    const VehicleState at{t, flown.position(t), flown.velocity(t), flown.acceleration(t)};
+    const auto next = lp.plan(scene::frameAt(at.p, {}, 0.0, t), at, {s.p, Vec3(-3, -3, 1)}, true, bounds);
+    ASSERT_TRUE(next.ok() && next.value().certificate.ok);
+    flown = next.value().trajectory;
+  }
+  const Vec3 corner = lp.grid().window().min() + Vec3::Constant(0.05);
+  EXPECT_NEAR((flown.endPosition() - Vec3(corner.x(), corner.y(), 1.0)).norm(), 0.0, 1e-6);
+}
+
+// spec: LOCAL-6
+TEST(LocalPlanner, levelFlightInALowWindowReachesTheTarget) {
+  // Flight bounds 2 m high: the window is 1.5 m high, less than twice window_edge_m.
+  LocalPlanner lp = makePlanner(trajopt::Backend::NLopt);
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(20, 20, 2));
+  const VehicleState s{0.0, Vec3(10, 10, 1), Vec3::Zero(), Vec3::Zero()};
+  const LocalPlan p = lp.plan(scene::frameAt(s.p, {}), s, {s.p, Vec3(11.5, 10, 1)}, true, bounds).value();
+  EXPECT_TRUE(p.certificate.ok);
+  EXPECT_FALSE(p.stats.failed);
+  EXPECT_NEAR((p.trajectory.endPosition() - Vec3(11.5, 10, 1)).norm(), 0.0, 1e-6);
+}
+
+// spec: LOCAL-6
+TEST(LocalPlanner, aPlanEndingAtRestShortOfTheTargetIsReplannedOnceItEnds) {
+  LocalPlanner lp = makePlanner(trajopt::Backend::NLopt);
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(20, 20, 2));
+  const VehicleState s{0.0, Vec3(10, 1.0, 1), Vec3::Zero(), Vec3::Zero()};
+  const std::vector<Vec3> guide{Vec3(10, -1, 1)};  // leaves the flight bounds
+  const LocalPlan first = lp.plan(scene::frameAt(s.p, {}), s, guide, true, bounds).value();
+  ASSERT_TRUE(first.certificate.ok);
+  const double t_end = first.trajectory.endTime();
+  const VehicleState mid{0.5 * t_end, first.trajectory.position(0.5 * t_end), first.trajectory.velocity(0.5 * t_end),
+                         first.trajectory.acceleration(0.5 * t_end)};
+  EXPECT_TRUE(lp.plan(scene::frameAt(mid.p, {}, 0.0, mid.t), mid, guide, true, bounds).value().stats.fast_path);
+  const VehicleState after{t_end + 0.1, first.trajectory.endPosition(), Vec3::Zero(), Vec3::Zero()};
+  EXPECT_FALSE(lp.plan(scene::frameAt(after.p, {}, 0.0, after.t), after, guide, true, bounds).value().stats.fast_path);
+}
+
+// spec: LOCAL-6 LOCAL-7
+TEST(LocalPlanner, startInsideTheInflatedObstacleEscapesNeverNearer) {
+  // A surface 0.13 m ahead: the start's bound (0.08 m) is below the radius, but the vehicle is in no cell.
+  for (auto backend : {trajopt::Backend::NLopt, trajopt::Backend::Ipopt}) {
+    LocalPlanner lp = makePlanner(backend);
+    std::vector<Vec3> pts;
+    scene::addPatch(pts, Vec3(0.13, 0, 0));
+    const VehicleState s{1.0, Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    const LocalPlan p = lp.plan(scene::frameAt(Vec3::Zero(), pts, 0.0, 1.0), s, {Vec3(2, 0, 0)}, true).value();
+    const double at_start = lp.grid().clearanceBound(s.p);
+    ASSERT_GT(at_start, 0.0);
+    ASSERT_LT(at_start, lp.config().grid.vehicle_radius);
+    EXPECT_TRUE(p.stats.failed);
+    EXPECT_EQ(p.stats.fallback, Fallback::Escape);
+    EXPECT_FALSE(p.certificate.ok);
+    EXPECT_GE(p.certificate.min_clearance_m, at_start - 1e-12);
+    EXPECT_LE(p.certificate.max_speed, lp.config().v_max);
+    EXPECT_TRUE(lp.grid().free(p.trajectory.endPosition(), lp.config().front_end.margin_m));
+    EXPECT_LE(p.trajectory.endPosition().norm(), lp.config().front_end.escape_m + 1e-9);
+  }
 }
