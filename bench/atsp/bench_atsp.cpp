@@ -1,16 +1,17 @@
 // bench_atsp: for every file in ../shared/tsplib, n, optimum, exact (time, proven or gap) and heuristic
 // (optimum hits, worst gap, median wall and CPU time over seeds 1-5; hits and worst gap over seeds 1-20); then random
 // instances (heuristic and solve() median times). Prints markdown tables; asserts nothing. Usage: bench_atsp
-// [exact_time_limit_s (default 10)]
+// [--exact-time-limit SECONDS (default 10)]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "harness/tsplib/tsplib.h"
 #include "solvers/atsp/solve.h"
@@ -51,7 +52,11 @@ atsp::CostMatrix randomMatrix(std::size_t n, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double exact_limit_s = argc > 1 ? std::atof(argv[1]) : 10.0;
+  double exact_limit_s = 10.0;
+  CLI::App app{"bench_atsp: the ATSP solvers on ../shared/tsplib and on random instances"};
+  app.add_option("--exact-time-limit", exact_limit_s, "exact solver's time limit per instance, seconds")
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
   const std::map<std::string, atsp::Cost> optimum{{"br17", 39},   {"ftv33", 1286}, {"ftv38", 1530}, {"ftv47", 1776},
                                                   {"ft53", 6905}, {"ftv55", 1608}, {"ftv64", 1839}, {"kro124p", 36230}};
   std::vector<std::filesystem::path> files;
