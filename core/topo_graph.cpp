@@ -30,8 +30,8 @@ Status GraphConfig::validate() const {
   if (!std::isfinite(redundancy_range) || redundancy_range < 0.0 || redundancy_range > descriptor.d_max)
     return Error{"must be in [0, d_max] metres (0: d_max), got " + std::to_string(redundancy_range),
                  "graph.redundancy_range"};
-  if (bounds && (!bounds->min.allFinite() || !bounds->max.allFinite() ||
-                 !(bounds->min.array() < bounds->max.array()).all()))
+  if (bounds &&
+      (!bounds->min.allFinite() || !bounds->max.allFinite() || !(bounds->min.array() < bounds->max.array()).all()))
     return Error{"min must be finite and below max on every axis", "graph.bounds"};
   return Ok{};
 }
@@ -46,9 +46,9 @@ Result<TopoGraph> TopoGraph::create(const GraphConfig& cfg) {
 
 Status TopoGraph::checkDescriptor(const Descriptor& D, const char* where) const {
   if (D.size() != geometry_.size())
-    return Error{"descriptor has " + std::to_string(D.size()) + " sectors, the graph needs " +
-                     std::to_string(geometry_.size()),
-                 where};
+    return Error{
+        "descriptor has " + std::to_string(D.size()) + " sectors, the graph needs " + std::to_string(geometry_.size()),
+        where};
   if (D.dMax() != static_cast<float>(cfg_.descriptor.d_max))
     return Error{"descriptor d_max " + std::to_string(D.dMax()) + " differs from the graph's " +
                      std::to_string(cfg_.descriptor.d_max),
@@ -131,7 +131,8 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   const Shape before = shape();
   Node* n = live(id);
   if (!n) return refuse(before, Error{"no such node (never added, or removed)", idText(id)});
-  if (n->type != NodeType::Frontier) return refuse(before, Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)});
+  if (n->type != NodeType::Frontier)
+    return refuse(before, Error{"is a WAYPOINT already; only frontiers can be visited", idText(id)});
   if (Status s = checkPosition(position_W, "visit position"); !s) return refuse(before, s.error());
   if (Status s = checkDescriptor(D, "visit descriptor"); !s) return refuse(before, s.error());
 
@@ -161,8 +162,25 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   for (NodeId h : index_.within(p, range, [&](NodeId i) { return nodes_[i.value].position_W; })) {
     const Node& hn = nodes_[h.value];
     if (h == except || hn.type != NodeType::Waypoint) continue;
-    if (sightLine(hn.descriptor, geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) ==
-        Sight::Clear)
+    if (sightLine(hn.descriptor, geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) == Sight::Clear)
+      return true;
+  }
+  return false;
+}
+
+VisibilityConfig TopoGraph::thinVisibility() const {
+  VisibilityConfig thin = cfg_.visibility;
+  thin.corridor_half_width = cfg_.visibility.target_check_half_width;
+  return thin;
+}
+
+bool TopoGraph::crowdedFrom(NodeId w, const Vec3& p) const {
+  if (cfg_.min_node_spacing <= 0.0) return false;
+  const Node& wn = nodes_[w.value];
+  const VisibilityConfig thin = thinVisibility();
+  for (NodeId o : index_.within(p, cfg_.min_node_spacing, [&](NodeId i) { return nodes_[i.value].position_W; })) {
+    if (sightLine(wn.descriptor, geometry_, wn.position_W, nodes_[o.value].position_W, cfg_.descriptor.height, thin) !=
+        Sight::BlockedByObstacle)
       return true;
   }
   return false;
@@ -183,7 +201,7 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
       ++report.dropped_bounds;
       continue;
     }
-    if (cfg_.min_node_spacing > 0.0 && !index_.within(c.position_W, cfg_.min_node_spacing, positionOf).empty()) {
+    if (crowdedFrom(wid, c.position_W)) {
       ++report.dropped_spacing;
       continue;
     }
@@ -213,6 +231,11 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
 #ifdef OMNITOPO_CHECKED
   for (NodeId f : report.added) {
     OMNITOPO_ENSURES("GRAPH-11", !observedByWaypoints(nodes_[f.value].position_W, wid));
+    for (NodeId o : index_.within(nodes_[f.value].position_W, cfg_.min_node_spacing, positionOf))
+      OMNITOPO_ENSURES("GRAPH-11",
+                       o.value >= f.value || (o != wid && sightLine(nodes_[wid.value].descriptor, geometry_, origin,
+                                                                    nodes_[o.value].position_W, cfg_.descriptor.height,
+                                                                    thinVisibility()) == Sight::BlockedByObstacle));
     OMNITOPO_ENSURES("GRAPH-11", !cfg_.bounds || cfg_.bounds->contains(nodes_[f.value].position_W));
   }
   for (NodeId other : report.connected) {
@@ -257,9 +280,9 @@ Status TopoGraph::removeFrontier(NodeId id) {
   if (n->type != NodeType::Frontier) return refuse(before, Error{"only FRONTIER nodes can be removed", idText(id)});
   for (const Edge& e : n->adjacent) {
     Node& other = nodes_[e.to.value];
-    other.adjacent.erase(std::remove_if(other.adjacent.begin(), other.adjacent.end(),
-                                        [&](const Edge& x) { return x.to == id; }),
-                         other.adjacent.end());
+    other.adjacent.erase(
+        std::remove_if(other.adjacent.begin(), other.adjacent.end(), [&](const Edge& x) { return x.to == id; }),
+        other.adjacent.end());
     other.frontier_adjacent.erase(std::remove(other.frontier_adjacent.begin(), other.frontier_adjacent.end(), id),
                                   other.frontier_adjacent.end());
     --edges_;
@@ -279,15 +302,14 @@ Result<TargetCheck> TopoGraph::checkTarget(NodeId target, const Vec3& position_W
   if (!t) return Error{"no such node (never added, or removed)", idText(target)};
   if (Status s = checkPosition(position_W, "check position"); !s) return s.error();
   if (Status s = checkDescriptor(D, "check descriptor"); !s) return s.error();
-  VisibilityConfig thin = cfg_.visibility;
-  thin.corridor_half_width = cfg_.visibility.target_check_half_width;
+  const VisibilityConfig thin = thinVisibility();
   const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, thin);
   // An invalid target has a real return nearer than the target plus the check's half-width.
   const double r = (t->position_W - position_W).head<2>().norm();
-  OMNITOPO_ENSURES("VIS-4", sight != Sight::BlockedByObstacle ||
-                                std::any_of(D.ranges().begin(), D.ranges().end(), [&](float d) {
-                                  return d < D.dMax() && d < r + thin.corridor_half_width + 1e-9;
-                                }));
+  OMNITOPO_ENSURES("VIS-4",
+                   sight != Sight::BlockedByObstacle || std::any_of(D.ranges().begin(), D.ranges().end(), [&](float d) {
+                     return d < D.dMax() && d < r + thin.corridor_half_width + 1e-9;
+                   }));
   return sight == Sight::BlockedByObstacle ? TargetCheck::Invalid : TargetCheck::Valid;
 }
 
@@ -317,11 +339,10 @@ std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
 }
 
 std::size_t TopoGraph::bytes() const {
-  std::size_t b = sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() +
-                  geometry_.bytes();
+  std::size_t b =
+      sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() + geometry_.bytes();
   for (const Node& n : nodes_)
-    b += n.adjacent.capacity() * sizeof(Edge) + n.frontier_adjacent.capacity() * sizeof(NodeId) +
-         n.descriptor.bytes();
+    b += n.adjacent.capacity() * sizeof(Edge) + n.frontier_adjacent.capacity() * sizeof(NodeId) + n.descriptor.bytes();
   return b;
 }
 
@@ -372,8 +393,8 @@ void TopoGraph::checkInvariants() const {
       OMNITOPO_INVARIANT("GRAPH-1", k == 0 || n.adjacent[k - 1].to < e.to);
       const Node* other = find(e.to);
       OMNITOPO_INVARIANT("GRAPH-6", other != nullptr);
-      const auto back = std::find_if(other->adjacent.begin(), other->adjacent.end(),
-                                     [&](const Edge& x) { return x.to == n.id; });
+      const auto back =
+          std::find_if(other->adjacent.begin(), other->adjacent.end(), [&](const Edge& x) { return x.to == n.id; });
       OMNITOPO_INVARIANT("GRAPH-1", back != other->adjacent.end());
       OMNITOPO_INVARIANT("GRAPH-2", e.cost == distance(n.position_W, other->position_W) && back->cost == e.cost);
       if (other->type == NodeType::Frontier) expected_frontiers.push_back(e.to);

@@ -30,10 +30,10 @@ struct Node {
   NodeId id;
   NodeType type = NodeType::Frontier;
   Vec3 position_W = Vec3::Zero();
-  Descriptor descriptor;              ///< n sectors for a waypoint, empty for a frontier (GRAPH-4)
-  std::vector<Edge> adjacent;         ///< N_adj and C_adj, ascending by id
+  Descriptor descriptor;                  ///< n sectors for a waypoint, empty for a frontier (GRAPH-4)
+  std::vector<Edge> adjacent;             ///< N_adj and C_adj, ascending by id
   std::vector<NodeId> frontier_adjacent;  ///< N^f_adj = adjacent ∩ FRONTIER, ascending (GRAPH-3)
-  NodeId parent;                      ///< the waypoint that created this node; invalid for the start
+  NodeId parent;                          ///< the waypoint that created this node; invalid for the start
   bool operator==(const Node&) const = default;
 };
 
@@ -54,7 +54,7 @@ struct GraphConfig {
   /// The redundancy filter asks waypoints within this distance (metres, ≤ d_max; 0 means d_max, the paper's).
   /// Nearer waypoints see more reliably, and a room glimpsed through a door from afar keeps its frontier.
   double redundancy_range = 0.0;
-  std::optional<Box> bounds;      ///< exploration box: candidates outside it are dropped
+  std::optional<Box> bounds;  ///< exploration box: candidates outside it are dropped
 
   /// The paper read literally: minimum depth per sector, window visibility (Δθ = 10°), heading filter,
   /// midpoints, no merging or spacing.
@@ -65,12 +65,12 @@ struct GraphConfig {
 /// What one visit did.
 struct VisitReport {
   NodeId waypoint;
-  CandidateSet candidates;            ///< as generated from the descriptor, with their drop counts
-  std::size_t dropped_bounds = 0;     ///< outside the exploration box
-  std::size_t dropped_spacing = 0;    ///< within min_node_spacing of a node
-  std::size_t dropped_observed = 0;   ///< already observed by a historical waypoint
-  std::vector<NodeId> added;          ///< the new frontier nodes
-  std::vector<NodeId> connected;      ///< nodes joined to the waypoint by the connectivity update
+  CandidateSet candidates;           ///< as generated from the descriptor, with their drop counts
+  std::size_t dropped_bounds = 0;    ///< outside the exploration box
+  std::size_t dropped_spacing = 0;   ///< within min_node_spacing of a node
+  std::size_t dropped_observed = 0;  ///< already observed by a historical waypoint
+  std::vector<NodeId> added;         ///< the new frontier nodes
+  std::vector<NodeId> connected;     ///< nodes joined to the waypoint by the connectivity update
 };
 
 /// The verdict of node correction on a target.
@@ -100,6 +100,9 @@ class TopoGraph {
   Result<TargetCheck> checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const;
   /// True when a waypoint other than except sees p within d_max with a clear line (the redundancy filter).
   bool observedByWaypoints(const Vec3& p, NodeId except) const;
+  /// True when a live node lies within min_node_spacing of p and waypoint w's own descriptor does not show it
+  /// behind an obstacle (thin sight line from w BlockedByObstacle): the spacing filter of a visit (GRAPH-11).
+  bool crowdedFrom(NodeId w, const Vec3& p) const;
 
   /// The node with this id, or nullptr if it never existed or was removed.
   const Node* find(NodeId id) const;
@@ -137,6 +140,8 @@ class TopoGraph {
   explicit TopoGraph(const GraphConfig& cfg);
   Status checkDescriptor(const Descriptor& D, const char* where) const;
   Status checkPosition(const Vec3& p, const char* where) const;
+  /// The visibility config with the thin corridor of node correction (VIS-4), for "is there an obstacle" checks.
+  VisibilityConfig thinVisibility() const;
   Node* live(NodeId id);
   NodeId newNode(NodeType type, const Vec3& p, NodeId parent);
   void addEdge(NodeId a, NodeId b);
@@ -154,7 +159,7 @@ class TopoGraph {
 
   GraphConfig cfg_;
   SectorGeometry geometry_;
-  std::vector<Node> nodes_;   // indexed by id; removed nodes stay as tombstones (alive_ false)
+  std::vector<Node> nodes_;  // indexed by id; removed nodes stay as tombstones (alive_ false)
   std::vector<bool> alive_;
   SpatialHash index_;
   NodeId start_, last_waypoint_;

@@ -106,9 +106,7 @@ struct AddFrontier : Cmd {
     RC_PRE(!w.empty());
     parent = *rc::gen::elementOf(w);
   }
-  void checkPreconditions(const Model& m) const override {
-    RC_PRE(m.alive(parent, NodeType::Waypoint));
-  }
+  void checkPreconditions(const Model& m) const override { RC_PRE(m.alive(parent, NodeType::Waypoint)); }
   void apply(Model& m) const override {
     m.nodes.push_back({NodeType::Frontier, p, true});
     m.join(parent, static_cast<std::uint32_t>(m.nodes.size() - 1));
@@ -239,9 +237,9 @@ struct BadInput : Cmd {
 RC_GTEST_PROP(TopoGraph, randomOperationSequencesKeepInvariantsAndMatchModel, ()) {
   Model m;
   Sut s;
-  rc::state::check(m, s,
-                   rc::state::gen::execOneOfWithArgs<AddStart, AddFrontier, AddFrontier, Connect, Remove, Visit, Visit,
-                                                     BadInput>());
+  rc::state::check(
+      m, s,
+      rc::state::gen::execOneOfWithArgs<AddStart, AddFrontier, AddFrontier, Connect, Remove, Visit, Visit, BadInput>());
 }
 
 namespace {
@@ -255,7 +253,8 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
     const Vec3 p = g.find(f)->position_W;
     std::set<std::pair<std::uint32_t, std::uint32_t>> edges_before;
     for (NodeId id : g.nodeIds())
-      for (const Edge& e : g.find(id)->adjacent) edges_before.insert({std::min(id.value, e.to.value), std::max(id.value, e.to.value)});
+      for (const Edge& e : g.find(id)->adjacent)
+        edges_before.insert({std::min(id.value, e.to.value), std::max(id.value, e.to.value)});
     const auto old_ids = g.nodeIds();
     const auto r = g.visit(f, p, scene.descriptorAt(p.x(), p.y(), cfg.descriptor));
     RC_ASSERT(r.ok());
@@ -265,10 +264,19 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
       const Node* n = g.find(a);
       RC_ASSERT(n->type == NodeType::Frontier);
       RC_ASSERT(!g.observedByWaypoints(n->position_W, f));  // GRAPH-11
+      // GRAPH-11: a node within min_node_spacing is one the visit saw behind an obstacle, never the waypoint.
+      const Node& w = *g.find(f);
+      VisibilityConfig thin = cfg.visibility;
+      thin.corridor_half_width = cfg.visibility.target_check_half_width;
+      auto hidden = [&](NodeId o) {
+        return o != f && sightLine(w.descriptor, g.geometry(), w.position_W, g.find(o)->position_W,
+                                   cfg.descriptor.height, thin) == Sight::BlockedByObstacle;
+      };
       for (NodeId o : old_ids)
-        RC_ASSERT((g.find(o)->position_W - n->position_W).norm() >= cfg.min_node_spacing);  // GRAPH-11
+        if ((g.find(o)->position_W - n->position_W).norm() < cfg.min_node_spacing) RC_ASSERT(hidden(o));
       for (NodeId b : v.added)
-        if (b != a) RC_ASSERT((g.find(b)->position_W - n->position_W).norm() >= cfg.min_node_spacing);
+        if (b.value < a.value && (g.find(b)->position_W - n->position_W).norm() < cfg.min_node_spacing)
+          RC_ASSERT(hidden(b));
     }
     for (NodeId c : v.connected) {  // GRAPH-12
       const Node& w = *g.find(f);
@@ -299,6 +307,51 @@ TEST(TopoGraph, boundsDropCandidatesOutside) {
   const auto r = g.addStart(Vec3(5, 4, 1), scene.descriptorAt(5, 4, cfg.descriptor)).value();
   EXPECT_GT(r.dropped_bounds, 0u);  // the room's east half lies outside the box
   for (NodeId f : g.frontierIds()) EXPECT_TRUE(cfg.bounds->contains(g.find(f)->position_W));
+}
+
+namespace {
+/// A corridor 1.2 m wide along +x, closed at x = 0, open to the east; a thin wall (y 0.6-0.7) parts it from the
+/// free space north of it.
+Scene corridorBesideFreeSpace() {
+  Scene s;
+  s.rects = {{-0.1, -0.7, 40.0, -0.6}, {-0.1, 0.6, 40.0, 0.7}, {-0.1, -0.7, 0.0, 0.7}};
+  return s;
+}
+
+/// The frontiers a visit at (1, 0) adds in a graph holding a far start and one extra frontier at `extra`.
+std::vector<Vec3> frontiersOfVisitWith(const GraphConfig& cfg, const Vec3& extra) {
+  const Scene scene = corridorBesideFreeSpace();
+  TopoGraph g = TopoGraph::create(cfg).value();
+  const Vec3 far(-60, -60, 1), here(1, 0, 1);
+  EXPECT_TRUE(g.addStart(far, scene.descriptorAt(far.x(), far.y(), cfg.descriptor)).ok());
+  const NodeId target = g.addFrontier(here, g.start()).value();
+  EXPECT_TRUE(g.addFrontier(extra, g.start()).ok());
+  const VisitReport r = g.visit(target, here, scene.descriptorAt(here.x(), here.y(), cfg.descriptor)).value();
+  std::vector<Vec3> out;
+  for (NodeId f : r.added) out.push_back(g.find(f)->position_W);
+  return out;
+}
+}  // namespace
+
+// spec: GRAPH-11
+TEST(TopoGraph, spacingIgnoresANodeTheVisitSeesBehindAWall) {
+  GraphConfig cfg;
+  const Scene scene = corridorBesideFreeSpace();
+  // Where a visit at (1, 0) puts its corridor frontier when nothing else is near.
+  const std::vector<Vec3> alone = frontiersOfVisitWith(cfg, Vec3(-60, -40, 1));
+  ASSERT_EQ(alone.size(), 1u);
+  const Vec3 c = alone[0];
+  const Vec3 behind_wall = c + Vec3(0, 0.9, 0), in_corridor = c + Vec3(0.5, 0.3, 0);
+  ASSERT_LT((behind_wall - c).norm(), cfg.min_node_spacing);
+  ASSERT_FALSE(scene.occupied(behind_wall.x(), behind_wall.y()));
+  VisibilityConfig thin = cfg.visibility;
+  thin.corridor_half_width = cfg.visibility.target_check_half_width;
+  const Descriptor d = scene.descriptorAt(1, 0, cfg.descriptor);
+  ASSERT_EQ(sightLine(d, SectorGeometry(d.size()), Vec3(1, 0, 1), behind_wall, cfg.descriptor.height, thin),
+            Sight::BlockedByObstacle);
+  // A node in the next space, behind the wall, does not crowd the candidate out; one in the corridor does.
+  EXPECT_EQ(frontiersOfVisitWith(cfg, behind_wall), alone);
+  EXPECT_TRUE(frontiersOfVisitWith(cfg, in_corridor).empty());
 }
 
 // spec: VIS-4
