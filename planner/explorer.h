@@ -40,7 +40,7 @@ struct ExplorerConfig {
   int max_attempts = 3;              ///< a target not reached after this many attempts is removed
   double attempt_grace_s = 3.0;      ///< an attempt fails when the trajectory ended this long ago, seconds
   double progress_timeout_s = 6.0;   ///< or when the vehicle came no nearer to its target for this long, seconds
-  LocalMotion local_motion = LocalMotion::Follower;
+  LocalMotion local_motion = LocalMotion::Optimised;  ///< the certified local planner; Follower: the reference
   LocalPlannerConfig local;  ///< its v_max and a_max are this config's (set by Explorer::create)
 
   /// The paper read literally (GraphConfig::paperLiteral, no blocked check).

@@ -177,6 +177,12 @@ Status writeOutputs(const BenchOptions& o, const std::vector<Job>& jobs, const s
 
 }  // namespace
 
+explore::RunConfig followerRunConfig() {
+  explore::RunConfig rc = explore::defaultRunConfig();
+  rc.explorer.local_motion = planner::LocalMotion::Follower;
+  return rc;
+}
+
 Status runBench(const BenchOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir + "/runs", ec);

@@ -26,6 +26,9 @@ struct Scenario {
 /// paper's sizes with 3 seeds, every world of shared_dir/worlds with 1, tunnels of 30, 60, 240 m with 1).
 std::vector<Scenario> benchScenarios(bool quick, const std::string& shared_dir);
 
+/// The default run config with the segment follower as local motion.
+explore::RunConfig followerRunConfig();
+
 /// How a bench is run.
 struct BenchOptions {
   bool quick = false;
@@ -33,7 +36,9 @@ struct BenchOptions {
   std::string shared_dir;       ///< the shared folder (worlds)
   int jobs = 1;                 ///< children at a time; 1 keeps timings free of contention
   double max_sim_time_s = 0.0;  ///< > 0: caps every scenario's sim time (a shorter full run)
-  explore::RunConfig config = explore::defaultRunConfig();
+  /// Both methods fly the reference segment follower: the dense baseline has no other local motion, and the
+  /// tables compare mapping and global planning on the same frames, not local motion.
+  explore::RunConfig config = followerRunConfig();
 };
 
 /// Runs everything and writes the outputs; progress on stderr. Error when nothing could be written.

@@ -115,7 +115,8 @@ TEST(ExploreEndToEnd, optimisedMotionFliesCertifiedTrajectoriesAndReportsThem) {
 TEST(ExploreEndToEnd, theSegmentFollowerStaysSelectable) {
   explore::RunConfig cfg = explore::defaultRunConfig();
   cfg.sim.max_sim_time_s = 300;
-  ASSERT_EQ(cfg.explorer.local_motion, planner::LocalMotion::Follower);  // the default until it is measured worse
+  ASSERT_EQ(cfg.explorer.local_motion, planner::LocalMotion::Optimised);  // the default (issue 5)
+  cfg.explorer.local_motion = planner::LocalMotion::Follower;
   const Outcome r = runIn(sim::makeBuiltinWorld("corridor", 1).value(), cfg);
   EXPECT_TRUE(r.rec.finished);
   EXPECT_EQ(r.rec.collisions, 0u);
