@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace omnitopo::planner {
@@ -123,28 +125,44 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
     n = n == kCountMax ? n : static_cast<std::uint16_t>(n + 1);
   }
   // A cell is an obstacle when its 3 x 3 x 3 neighbourhood holds min_support points: a lone outlier is not.
+  // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as 1/r²):
+  // the support needed grows the same way, max(min_support, ⌈near_support_m2 / r²⌉); for an integer support,
+  // support ≥ ⌈x⌉ exactly when support ≥ x. The cell's own count often suffices: then no neighbour is read.
+  auto supported = [&](int i, int j, int k, std::size_t at) {
+    const double r2 = std::max((centre(i, j, k) - c).squaredNorm(), 1e-6);
+    const double needed = std::max<double>(cfg_.min_support, cfg_.near_support_m2 / r2);
+    if (cells_[at] >= needed) return true;  // not marked yet: the word is the count
+    int support = 0;
+    for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
+      for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj) {
+        const std::uint16_t* near = &cells_[index(0, dj, dk)];
+        for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di] & ~kMarked;
+      }
+    return support >= needed;
+  };
+  auto markIfSupported = [&](int i, int j, int k, std::size_t at) {
+    if (!supported(i, j, k, at)) {
+      ++stats_.cells_unsupported;
+      return;
+    }
+    cells_[at] |= kMarked;
+    blocks_[blockIndex(i / kBlock, j / kBlock, k / kBlock)] = 1;
+    ++stats_.occupied_cells;
+  };
+  // Most cells hold no point: rows are scanned four cells (one 64-bit word) at a time.
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j) {
       const std::size_t row = index(0, j, k);
-      for (int i = 0; i < nx_; ++i) {
-        if (cells_[row + i] == 0) continue;
-        int support = 0;
-        for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
-          for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj) {
-            const std::uint16_t* near = &cells_[index(0, dj, dk)];
-            for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di] & ~kMarked;
-          }
-        // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as
-        // 1/r²): the support needed grows the same way.
-        const double r2 = std::max((centre(i, j, k) - c).squaredNorm(), 1e-6);
-        const double needed = std::max<double>(cfg_.min_support, std::ceil(cfg_.near_support_m2 / r2));
-        if (support < needed) {
-          ++stats_.cells_unsupported;
-          continue;
+      const std::uint16_t* line = &cells_[row];
+      for (int i0 = 0; i0 < nx_; i0 += 4) {
+        const int i1 = std::min(nx_, i0 + 4);
+        if (i1 - i0 == 4) {
+          std::uint64_t word = 0;
+          std::memcpy(&word, line + i0, sizeof word);
+          if (word == 0) continue;
         }
-        cells_[row + i] |= kMarked;
-        blocks_[blockIndex(i / kBlock, j / kBlock, k / kBlock)] = 1;
-        ++stats_.occupied_cells;
+        for (int i = i0; i < i1; ++i)
+          if (line[i] != 0) markIfSupported(i, j, k, row + static_cast<std::size_t>(i));
       }
     }
   // Counts are not needed any more: marked cells become 0 (occupied), all others kNone (free, no distance yet).
