@@ -166,7 +166,12 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
       }
     }
   // Counts are not needed any more: marked cells become 0 (occupied), all others kNone (free, no distance yet).
-  for (std::size_t n = 0; n < cells; ++n) cells_[n] = (cells_[n] & kMarked) ? 0 : kNone;
+  // kMarked is the top bit and kNone all ones: the arithmetic shift of the word as signed spreads the mark
+  // over all 16 bits, and its complement is the answer (a branch-free loop the compiler vectorises).
+  static_assert(kMarked == 0x8000 && kNone == 0xFFFF);
+  std::uint16_t* word = cells_.data();
+  for (std::size_t n = 0; n < cells; ++n)
+    word[n] = static_cast<std::uint16_t>(~(static_cast<std::int16_t>(word[n]) >> 15));
   field_ready_ = false;
 #ifdef OMNITOPO_CHECKED
   checkInvariants();
