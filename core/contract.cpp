@@ -19,8 +19,8 @@ const char* kindName(ContractKind kind) {
 // The only place in core/ that writes anything: a contract failure under the abort policy has nobody else
 // to tell before the process ends.
 void contractFailed(ContractKind kind, const char* clause, const char* expr, const char* file, int line) {
-  std::string message = std::string("omnitopo: ") + kindName(kind) + " " + clause + " violated: " + expr +
-                        " (" + file + ":" + std::to_string(line) + ")";
+  std::string message = std::string("omnitopo: ") + kindName(kind) + " " + clause + " violated: " + expr + " (" + file +
+                        ":" + std::to_string(line) + ")";
 #ifdef OMNITOPO_CONTRACTS_REPORT
   throw ContractViolation(kind, clause, message);
 #else

@@ -30,17 +30,15 @@ class ContractViolation : public std::logic_error {
 
 namespace detail {
 /// The single failure path of every contract macro.
-[[noreturn]] void contractFailed(ContractKind kind, const char* clause, const char* expr, const char* file,
-                                 int line);
+[[noreturn]] void contractFailed(ContractKind kind, const char* clause, const char* expr, const char* file, int line);
 }  // namespace detail
 
 }  // namespace omnitopo
 
-#define OMNITOPO_CONTRACT_CHECK_(kind, clause, cond)                                              \
-  do {                                                                                           \
-    if (!(cond)) [[unlikely]]                                                                    \
-      ::omnitopo::detail::contractFailed(::omnitopo::ContractKind::kind, clause, #cond, __FILE__, \
-                                         __LINE__);                                              \
+#define OMNITOPO_CONTRACT_CHECK_(kind, clause, cond)                                                         \
+  do {                                                                                                       \
+    if (!(cond)) [[unlikely]]                                                                                \
+      ::omnitopo::detail::contractFailed(::omnitopo::ContractKind::kind, clause, #cond, __FILE__, __LINE__); \
   } while (false)
 
 /// Precondition naming a spec clause: OMNITOPO_EXPECTS("DESC-1", cond).

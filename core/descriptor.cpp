@@ -131,8 +131,8 @@ Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, co
     const int j = fast.sector(p.x(), p.y());
 #ifdef OMNITOPO_CHECKED
     OMNITOPO_ENSURES("DESC-2", j == sector_math::exactSector(p.x(), p.y(), n));
-    OMNITOPO_ENSURES("DESC-4", p.allFinite() && std::abs(p.z()) < half_h && p.squaredNorm() < d_max_sq &&
-                                   r_sq > min_sq);
+    OMNITOPO_ENSURES("DESC-4",
+                     p.allFinite() && std::abs(p.z()) < half_h && p.squaredNorm() < d_max_sq && r_sq > min_sq);
     OMNITOPO_ENSURES("DESC-6", (p - R_W_B * p_B.cast<double>()).norm() <= 1e-9 * (1.0 + p.norm()));
 #endif
     double* s = smallest.data() + static_cast<std::size_t>(j) * k;

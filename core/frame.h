@@ -15,9 +15,9 @@ using Point3f = Eigen::Vector3f;
 
 /// One omnidirectional depth frame: when, where the body was, and what it saw (body frame).
 struct Frame {
-  double stamp_s = 0.0;                                   ///< time of the frame, seconds
+  double stamp_s = 0.0;                                     ///< time of the frame, seconds
   Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();  ///< pose of the body in the world
-  std::vector<Point3f> points_B;                          ///< points in the body frame, metres
+  std::vector<Point3f> points_B;                            ///< points in the body frame, metres
 };
 
 }  // namespace omnitopo

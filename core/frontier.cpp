@@ -70,9 +70,8 @@ std::vector<Interval> traversableIntervals(const Descriptor& D, const FrontierCo
     if (n > 1 && std::abs(static_cast<double>(D[j]) - D[k]) > cfg.tau_d)
       out.push_back({j, k, IntervalKind::Discontinuity});
   }
-  std::sort(out.begin(), out.end(), [](const Interval& a, const Interval& b) {
-    return a.left != b.left ? a.left < b.left : a.kind < b.kind;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const Interval& a, const Interval& b) { return a.left != b.left ? a.left < b.left : a.kind < b.kind; });
 #ifdef OMNITOPO_CHECKED
   for (const Interval& iv : out) {
     if (iv.kind == IntervalKind::Empty) {
@@ -108,7 +107,8 @@ std::vector<Interval> splitIntervals(const std::vector<Interval>& intervals, int
   for (const Interval& iv : intervals) in += intervalWidth(iv, n);
   for (const Interval& iv : out) {
     parts_width += intervalWidth(iv, n);
-    OMNITOPO_ENSURES("FRONT-4", intervalWidth(iv, n) == 1 || intervalWidth(iv, n) * width_deg <= cfg.max_interval_deg + 1e-9);
+    OMNITOPO_ENSURES("FRONT-4",
+                     intervalWidth(iv, n) == 1 || intervalWidth(iv, n) * width_deg <= cfg.max_interval_deg + 1e-9);
   }
   OMNITOPO_ENSURES("FRONT-4", in == parts_width);
 #endif
@@ -137,8 +137,8 @@ namespace {
 // min(that range, |mid|) inward in steps, the first point with clearance is the bearing's best. The bearing
 // whose point lies nearest to the midpoint wins; ties go to the smaller shift, then to the positive one.
 std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const SectorGeometry& g,
-                                                  const Eigen::Vector2d& mid, double height,
-                                                  const FrontierConfig& cfg, const VisibilityConfig& vis) {
+                                                  const Eigen::Vector2d& mid, double height, const FrontierConfig& cfg,
+                                                  const VisibilityConfig& vis) {
   const double rho0 = mid.norm();
   if (!(rho0 >= cfg.min_distance) || rho0 == 0.0) return std::nullopt;
   const double beta0 = std::atan2(mid.y(), mid.x());
@@ -235,11 +235,10 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, co
       OMNITOPO_ENSURES("FRONT-8", (out.candidates[k].position_W - p).head<2>().norm() >= cfg.merge_distance);
   }
 #endif
-  OMNITOPO_ENSURES("FRONT-5", !heading_sector || std::none_of(out.candidates.begin(), out.candidates.end(),
-                                                              [&](const Candidate& c) {
-                                                                return intervalContains(c.interval,
-                                                                                        *heading_sector, n);
-                                                              }));
+  OMNITOPO_ENSURES(
+      "FRONT-5", !heading_sector || std::none_of(out.candidates.begin(), out.candidates.end(), [&](const Candidate& c) {
+        return intervalContains(c.interval, *heading_sector, n);
+      }));
   return out;
 }
 

@@ -42,11 +42,11 @@ struct FrontierConfig {
   double max_interval_deg = 60.0;  ///< wider intervals are split into equal sub-intervals, degrees
   HeadingRule heading_rule = HeadingRule::Off;
   Placement placement = Placement::Clearance;
-  double clearance = 0.4;          ///< Clearance: distance from the candidate to every obstacle arc, metres
-  double min_distance = 0.8;       ///< Clearance: candidates nearer than this to the node are dropped, metres
-  double step = 0.1;               ///< Clearance: radial search step, metres
-  double max_shift_deg = 16.0;     ///< Clearance: largest bearing shift tried, degrees
-  double merge_distance = 1.5;     ///< candidates of one scan nearer than this merge (0 = never), metres
+  double clearance = 0.4;       ///< Clearance: distance from the candidate to every obstacle arc, metres
+  double min_distance = 0.8;    ///< Clearance: candidates nearer than this to the node are dropped, metres
+  double step = 0.1;            ///< Clearance: radial search step, metres
+  double max_shift_deg = 16.0;  ///< Clearance: largest bearing shift tried, degrees
+  double merge_distance = 1.5;  ///< candidates of one scan nearer than this merge (0 = never), metres
 
   /// The paper read literally: heading filter on, midpoints, no merging.
   static FrontierConfig paperLiteral();

@@ -20,7 +20,7 @@ enum class SightRule {
 /// Parameters of sight-line checks; validate() before use.
 struct VisibilityConfig {
   SightRule rule = SightRule::Corridor;
-  double window_deg = 10.0;         ///< Δθ of the Window rule, degrees, in (0, 360)
+  double window_deg = 10.0;           ///< Δθ of the Window rule, degrees, in (0, 360)
   double corridor_half_width = 0.25;  ///< w of the Corridor rule, metres (vehicle radius plus margin), ≥ 0
   /// w of node correction's check (Corridor rule): is there an obstacle on the line to the target, not "is the
   /// corridor wide enough" — a target near a wall, seen with fresh noise, must not be deleted. Metres, ≥ 0.

@@ -48,17 +48,21 @@ inline rc::Gen<Point3f> genPoint(const DescriptorConfig& cfg) {
       {3, rc::gen::apply(
               [=](int k, int r) {
                 const double a = k * 2 * std::numbers::pi / n;
-                return Point3f(static_cast<float>(r / 1000.0 * std::cos(a)), static_cast<float>(r / 1000.0 * std::sin(a)),
-                               0.0f);
+                return Point3f(static_cast<float>(r / 1000.0 * std::cos(a)),
+                               static_cast<float>(r / 1000.0 * std::sin(a)), 0.0f);
               },
               rc::gen::inRange(0, n), rc::gen::inRange(1, span))},
-      {1, rc::gen::apply([=](int x, bool up) { return Point3f(milli(x), 0.5f, static_cast<float>((up ? 0.5 : -0.5) * cfg.height)); },
-                         rc::gen::inRange(-span, span), rc::gen::arbitrary<bool>())},
-      {1, rc::gen::apply([=](int k) {
-                           const double a = k * 0.01;
-                           return Point3f(static_cast<float>(cfg.d_max * std::cos(a)), static_cast<float>(cfg.d_max * std::sin(a)), 0.0f);
-                         },
-                         rc::gen::inRange(0, 629))},
+      {1,
+       rc::gen::apply(
+           [=](int x, bool up) { return Point3f(milli(x), 0.5f, static_cast<float>((up ? 0.5 : -0.5) * cfg.height)); },
+           rc::gen::inRange(-span, span), rc::gen::arbitrary<bool>())},
+      {1, rc::gen::apply(
+              [=](int k) {
+                const double a = k * 0.01;
+                return Point3f(static_cast<float>(cfg.d_max * std::cos(a)), static_cast<float>(cfg.d_max * std::sin(a)),
+                               0.0f);
+              },
+              rc::gen::inRange(0, 629))},
       {1, rc::gen::element(Point3f(nan, 0, 0), Point3f(0, inf, 0), Point3f(0, 0, -inf), Point3f(nan, nan, nan),
                            Point3f(0, 0, 0), Point3f(0, 0, 0.1f), Point3f(-0.0f, 0.0f, 0.0f), Point3f(1e-30f, 0, 0))},
   });
@@ -83,14 +87,15 @@ inline rc::Gen<std::vector<Point3f>> genCloud(const DescriptorConfig& cfg, int m
 inline rc::Gen<Eigen::Matrix3d> genRotation() {
   auto ypr = [](int y, int p, int r) {
     const double k = std::numbers::pi / 180.0;
-    return Eigen::Matrix3d((Eigen::AngleAxisd(y * k, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(p * k, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(r * k, Eigen::Vector3d::UnitX()))
-                               .toRotationMatrix());
+    return Eigen::Matrix3d(
+        (Eigen::AngleAxisd(y * k, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p * k, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(r * k, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix());
   };
-  return rc::gen::oneOf(rc::gen::just(Eigen::Matrix3d(Eigen::Matrix3d::Identity())),
-                        rc::gen::apply([=](int q) { return ypr(90 * q, 0, 0); }, rc::gen::inRange(0, 4)),
-                        rc::gen::apply(ypr, rc::gen::inRange(-180, 180), rc::gen::inRange(-20, 20), rc::gen::inRange(-20, 20)));
+  return rc::gen::oneOf(
+      rc::gen::just(Eigen::Matrix3d(Eigen::Matrix3d::Identity())),
+      rc::gen::apply([=](int q) { return ypr(90 * q, 0, 0); }, rc::gen::inRange(0, 4)),
+      rc::gen::apply(ypr, rc::gen::inRange(-180, 180), rc::gen::inRange(-20, 20), rc::gen::inRange(-20, 20)));
 }
 
 /// A valid descriptor of n sectors with d_max: empty sectors, runs, near and far values.

@@ -59,8 +59,10 @@ struct Scene {
       const double disc = b * b - c;
       if (disc < 0) continue;
       const double t = -b - std::sqrt(disc);
-      if (t >= 0) best = std::min(best, t);
-      else if (c <= 0) best = 0.0;
+      if (t >= 0)
+        best = std::min(best, t);
+      else if (c <= 0)
+        best = 0.0;
     }
     if (best < max_range) return best;
     return std::nullopt;
@@ -86,8 +88,8 @@ struct Scene {
 /// A 12 x 8 m room with a 1 m door in its east wall leading to a corridor, and one pillar.
 inline Scene roomWithDoor() {
   Scene s;
-  s.rects = {{-0.1, -0.1, 12.1, 0.0}, {-0.1, 8.0, 12.1, 8.1}, {-0.1, -0.1, 0.0, 8.1},
-             {12.0, -0.1, 12.1, 3.5}, {12.0, 4.5, 12.1, 8.1}, {12.0, 3.4, 20.0, 3.5}, {12.0, 4.5, 20.0, 4.6}};
+  s.rects = {{-0.1, -0.1, 12.1, 0.0}, {-0.1, 8.0, 12.1, 8.1}, {-0.1, -0.1, 0.0, 8.1}, {12.0, -0.1, 12.1, 3.5},
+             {12.0, 4.5, 12.1, 8.1},  {12.0, 3.4, 20.0, 3.5}, {12.0, 4.5, 20.0, 4.6}};
   s.discs = {{5.0, 5.0, 0.4}};
   return s;
 }

@@ -137,7 +137,8 @@ TEST(Descriptor, virtualFrameUndoesAttitudeButNotPosition) {
 // spec: DESC-3
 TEST(Descriptor, aLoneOutlierDoesNotBecomeTheSectorsDepth) {
   // A wall 3 m ahead seen by five rays, and one outlier at 0.2 m in the same sector.
-  std::vector<Point3f> pts{{3.0f, 0.01f, 0}, {3.0f, 0.02f, 0.1f}, {3.0f, 0.03f, -0.1f}, {3.0f, 0.04f, 0}, {0.2f, 0.001f, 0}};
+  std::vector<Point3f> pts{
+      {3.0f, 0.01f, 0}, {3.0f, 0.02f, 0.1f}, {3.0f, 0.03f, -0.1f}, {3.0f, 0.04f, 0}, {0.2f, 0.001f, 0}};
   DescriptorConfig cfg;
   EXPECT_EQ(cfg.min_support, 2);
   EXPECT_NEAR(makeDescriptor(pts, Eigen::Matrix3d::Identity(), cfg).value().descriptor[0], 3.0f, 1e-4);

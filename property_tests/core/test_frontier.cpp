@@ -13,7 +13,9 @@ using namespace omnitopo;
 using namespace omnitopo::testing;
 
 namespace {
-Descriptor fromVector(std::vector<float> r, float d_max = 5.0f) { return Descriptor::fromRanges(std::move(r), d_max).value(); }
+Descriptor fromVector(std::vector<float> r, float d_max = 5.0f) {
+  return Descriptor::fromRanges(std::move(r), d_max).value();
+}
 int countKind(const std::vector<Interval>& v, IntervalKind k) {
   return static_cast<int>(std::count_if(v.begin(), v.end(), [&](const Interval& i) { return i.kind == k; }));
 }
@@ -82,7 +84,8 @@ TEST(Frontier, wrapFullCircleAndNothing) {
   FrontierConfig cfg;
   auto ivs = traversableIntervals(fromVector(r), cfg);
   ASSERT_EQ(countKind(ivs, IntervalKind::Empty), 1);
-  const Interval e = *std::find_if(ivs.begin(), ivs.end(), [](const Interval& i) { return i.kind == IntervalKind::Empty; });
+  const Interval e =
+      *std::find_if(ivs.begin(), ivs.end(), [](const Interval& i) { return i.kind == IntervalKind::Empty; });
   EXPECT_EQ(e.left, 34);
   EXPECT_EQ(e.right, 1);
   EXPECT_EQ(intervalWidth(e, n), 4);
