@@ -235,10 +235,8 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, co
       OMNITOPO_ENSURES("FRONT-8", (out.candidates[k].position_W - p).head<2>().norm() >= cfg.merge_distance);
   }
 #endif
-  OMNITOPO_ENSURES(
-      "FRONT-5", !heading_sector || std::none_of(out.candidates.begin(), out.candidates.end(), [&](const Candidate& c) {
-        return intervalContains(c.interval, *heading_sector, n);
-      }));
+  const auto inHeading = [&](const Candidate& c) { return intervalContains(c.interval, *heading_sector, n); };
+  OMNITOPO_ENSURES("FRONT-5", !heading_sector || std::none_of(out.candidates.begin(), out.candidates.end(), inHeading));
   return out;
 }
 
