@@ -22,6 +22,8 @@ Status DenseConfig::validate() const {
     return Error{"must be >= 0", "dense.blocked_lookahead_s"};
   if (atsp_node_limit < 1) return Error{"must be at least 1", "dense.atsp_node_limit"};
   if (atsp_max_viewpoints < 1) return Error{"must be at least 1", "dense.atsp_max_viewpoints"};
+  if (stranded_plans < 1) return Error{"must be at least 1", "dense.stranded_plans"};
+  if (!(std::isfinite(wake_min_new_m3) && wake_min_new_m3 >= 0.0)) return Error{"must be >= 0", "dense.wake_min_new_m3"};
   return Ok{};
 }
 
@@ -51,6 +53,19 @@ bool DenseExplorer::targetCovered() const {
   std::size_t left = 0;
   for (const std::uint32_t i : target_cells_) left += frontiers_.isFrontier(i) ? 1 : 0;
   return static_cast<double>(left) < cfg_.covered_fraction * static_cast<double>(target_cells_.size());
+}
+
+bool DenseExplorer::wakeDormant() {
+  if (frontiers_.dormantCount() == 0) return false;
+  const double cell_m3 = std::pow(grid_.resolution(), 3);
+  const std::size_t observed = grid_.observedCount();
+  if (observed_at_wake_ &&
+      static_cast<double>(observed - *observed_at_wake_) * cell_m3 < cfg_.wake_min_new_m3)
+    return false;
+  observed_at_wake_ = observed;
+  ++stats_.wakes;
+  stats_.woken_cells += frontiers_.wakeAll();
+  return true;
 }
 
 bool DenseExplorer::blockedAhead(const Vec3& position, double t) const {
@@ -97,17 +112,19 @@ void DenseExplorer::plan(const Vec3& position, double t, Step& out) {
   };
 
   std::vector<FrontierCluster> clusters = frontiers_.clusters(grid_, cfg_.cluster);
-  stats_.last_clusters = clusters.size();
   const std::optional<Column> start = slice_->nearestTraversable(from, 0.5);
+  if (clusters.empty() && start && wakeDormant()) clusters = frontiers_.clusters(grid_, cfg_.cluster);
+  stats_.last_clusters = clusters.size();
   if (clusters.empty()) {
     finished_ = start.has_value();  // before the map around the vehicle is known, nothing is "finished"
+    stats_.dormant_cells_left = frontiers_.dormantCount();
     return finishTiming(clock_());
   }
   if (!start) {
     ++stats_.no_start;
     return finishTiming(clock_());
   }
-  // One viewpoint per cluster; clusters without one are given up (dormant).
+  // One viewpoint per cluster; clusters without one are made dormant.
   std::vector<Viewpoint> vps;
   std::vector<std::size_t> owner;
   for (std::size_t k = 0; k < clusters.size(); ++k) {
@@ -117,21 +134,28 @@ void DenseExplorer::plan(const Vec3& position, double t, Step& out) {
     } else {
       frontiers_.makeDormant(clusters[k].cells);
       ++stats_.dormant_clusters;
+      ++stats_.dormant_no_viewpoint;
     }
   }
   std::vector<Column> columns;
   for (const Viewpoint& v : vps) columns.push_back(v.column);
   const PathCosts from_start = slice_->search(*start, columns);
   std::vector<std::size_t> reachable;
-  for (std::size_t k = 0; k < vps.size(); ++k) {
-    if (std::isfinite(from_start.metres[k])) {
-      reachable.push_back(k);
-    } else {
-      frontiers_.makeDormant(clusters[owner[k]].cells);
-      ++stats_.dormant_clusters;
+  for (std::size_t k = 0; k < vps.size(); ++k)
+    if (std::isfinite(from_start.metres[k])) reachable.push_back(k);
+  if (reachable.empty() && !vps.empty()) {
+    // Unreachable from here may be the vehicle's own column hemmed in for a moment: hold and try again, and give
+    // these clusters up only when it lasts.
+    ++stats_.stranded_plans;
+    if (++stranded_streak_ >= cfg_.stranded_plans) {
+      for (std::size_t k = 0; k < vps.size(); ++k) frontiers_.makeDormant(clusters[owner[k]].cells);
+      stats_.dormant_clusters += vps.size();
+      stats_.dormant_unreachable += vps.size();
+      stranded_streak_ = 0;
     }
   }
   if (reachable.empty()) return finishTiming(clock_());
+  stranded_streak_ = 0;
   std::sort(reachable.begin(), reachable.end(),
             [&](std::size_t a, std::size_t b) { return from_start.metres[a] < from_start.metres[b]; });
   if (reachable.size() > cfg_.atsp_max_viewpoints) reachable.resize(cfg_.atsp_max_viewpoints);
@@ -201,7 +225,10 @@ Result<Step> DenseExplorer::step(const Frame& frame) {
     need_plan = !finished_;
   } else if (t >= trajectory_.endTime()) {
     ++stats_.arrivals;
-    if (!targetCovered()) ++stats_.dormant_clusters;
+    if (!targetCovered()) {
+      ++stats_.dormant_clusters;
+      ++stats_.dormant_not_cleared;
+    }
     frontiers_.makeDormant(target_cells_);  // what the viewpoint did not clear is not cleared from here
     need_plan = true;
   } else if (targetCovered()) {

@@ -5,6 +5,10 @@
 // viewpoint each, an open ATSP tour over the viewpoints with grid shortest-path costs (global path); then a
 // trajectory along the shortcut grid path (local trajectory). It re-plans on arrival, when the target cluster has
 // mostly been seen on the way, and when the path ahead is blocked.
+//
+// A cluster it cannot explore now (no viewpoint, not cleared on arrival, or unreachable for stranded_plans plans in
+// a row) is made dormant; when no other cluster is left, every dormant cell is woken for another pass, provided
+// the map has grown by wake_min_new_m3 since the last pass. It finishes only when that pass is refused.
 
 #include <cstdint>
 #include <functional>
@@ -32,6 +36,11 @@ struct DenseConfig {
   /// The tour covers at most this many viewpoints, the nearest by path length (bounds the cost matrix in large
   /// maps; it can only make the baseline faster than a tour over all).
   std::size_t atsp_max_viewpoints = 30;
+  /// Plans in a row with no viewpoint reachable before the unreachable clusters are made dormant (the vehicle holds
+  /// meanwhile; a start column hemmed in by noise usually frees itself within a few frames).
+  int stranded_plans = 10;
+  /// Volume the map must have observed since the last pass over the dormant clusters before another, m³.
+  double wake_min_new_m3 = 2.0;
   std::uint64_t seed = 1;  ///< ATSP local search
   Status validate() const;
 };
@@ -51,7 +60,14 @@ struct DenseStats {
   std::size_t arrivals = 0;
   std::size_t covered_replans = 0;
   std::size_t blocked_stops = 0;
-  std::size_t dormant_clusters = 0;  ///< clusters given up: no viewpoint, unreachable, or not cleared on arrival
+  std::size_t dormant_clusters = 0;  ///< clusters made dormant, the sum of the three below
+  std::size_t dormant_no_viewpoint = 0;
+  std::size_t dormant_unreachable = 0;
+  std::size_t dormant_not_cleared = 0;  ///< arrivals that left at least covered_fraction of the target frontier
+  std::size_t stranded_plans = 0;       ///< plans that found clusters but no reachable viewpoint
+  std::size_t wakes = 0;                ///< passes over the dormant clusters
+  std::size_t woken_cells = 0;          ///< dormant cells those passes woke
+  std::size_t dormant_cells_left = 0;   ///< dormant frontier cells when it finished
   std::size_t last_clusters = 0;     ///< clusters at the last plan
   std::size_t no_start = 0;          ///< plans skipped: no traversable column near the vehicle
 };
@@ -77,6 +93,8 @@ class DenseExplorer : public planner::ExplorationPolicy {
                 std::function<double()> clock);
   void plan(const Vec3& position, double t, planner::Step& out);
   bool targetCovered() const;
+  /// Wakes the dormant cells for another pass if the map has grown enough since the last; false if refused.
+  bool wakeDormant();
   bool blockedAhead(const Vec3& position, double t) const;
   /// The local planner: the reference follower (rest-to-rest through the shortcut path's corners, as the
   /// topological explorer flies). The optimised local planner of issue 5 is to be chosen here.
@@ -96,6 +114,8 @@ class DenseExplorer : public planner::ExplorationPolicy {
   std::vector<std::uint32_t> target_cells_;
   std::vector<Vec3> targets_;
   int blocked_streak_ = 0;
+  int stranded_streak_ = 0;
+  std::optional<std::size_t> observed_at_wake_;  // the grid's observed cells at the last pass
   double last_stamp_ = -1e300;
   bool finished_ = false;
   DenseStats stats_;

@@ -55,6 +55,19 @@ void FrontierMap::makeDormant(const std::vector<std::uint32_t>& cells) {
     if (frontier_.test(i)) dormant_.set(i);
 }
 
+std::size_t FrontierMap::dormantCount() const noexcept {
+  std::size_t n = 0;
+  for (std::size_t w = 0; w < dormant_.wordCount(); ++w)
+    n += static_cast<std::size_t>(__builtin_popcountll(dormant_.word(w) & frontier_.word(w)));
+  return n;
+}
+
+std::size_t FrontierMap::wakeAll() noexcept {
+  const std::size_t n = dormantCount();
+  dormant_.clear();
+  return n;
+}
+
 std::vector<FrontierCluster> FrontierMap::clusters(const OccupancyGrid& grid, const ClusterConfig& cfg) {
   std::vector<FrontierCluster> out;
   std::vector<std::uint32_t> seen;

@@ -2,7 +2,7 @@
 // Frontier cells of the dense map (free cells with an unobserved 6-neighbour inside the grid), kept up to date in
 // the box each frame changed, and their clusters (26-connected components, large ones split along their main
 // horizontal axis, FUEL's rule). Cells of a cluster that could not be explored are marked dormant and left out of
-// later clusters until they stop being frontier.
+// later clusters until they stop being frontier or the explorer wakes them all for another pass.
 
 #include <cstddef>
 #include <cstdint>
@@ -35,6 +35,10 @@ class FrontierMap {
   bool isDormant(std::size_t i) const noexcept { return dormant_.test(i); }
   /// Marks the cells that are still frontier dormant.
   void makeDormant(const std::vector<std::uint32_t>& cells);
+  /// Frontier cells that are dormant.
+  std::size_t dormantCount() const noexcept;
+  /// Every dormant cell is a candidate again; returns how many there were.
+  std::size_t wakeAll() noexcept;
   std::size_t frontierCount() const noexcept { return count_; }
   /// Clusters of the frontier cells that are not dormant.
   std::vector<FrontierCluster> clusters(const OccupancyGrid& grid, const ClusterConfig& cfg);

@@ -108,6 +108,7 @@ void OccupancyGrid::addSeen(const Vec3& from, const Vec3& to) {
     std::int8_t& l = logodds_[index(c)];
     if (l != kUnobserved) return;
     l = 0;
+    ++observed_count_;
     frame_box_.extend(c);
   });
 }
@@ -122,7 +123,9 @@ void OccupancyGrid::addHit(const Vec3& p) {
 CellBox OccupancyGrid::endFrame() {
   for (const std::uint32_t i : touched_list_) {
     const bool hit = hit_.test(i);
-    const int before = logodds_[i] == kUnobserved ? 0 : logodds_[i];
+    const bool first = logodds_[i] == kUnobserved;
+    observed_count_ += first ? 1 : 0;
+    const int before = first ? 0 : logodds_[i];
     logodds_[i] = static_cast<std::int8_t>(std::clamp(before + (hit ? hit_q_ : miss_q_), int{min_q_}, int{max_q_}));
     touched_.reset(i);
     hit_.reset(i);

@@ -73,6 +73,8 @@ class OccupancyGrid {
 
   /// The cell was updated at least once.
   bool observed(std::size_t i) const noexcept { return logodds_[i] != kUnobserved; }
+  /// How many cells have been observed (it never decreases).
+  std::size_t observedCount() const noexcept { return observed_count_; }
   CellState state(std::size_t i) const noexcept;
   /// Observed with more hits than misses: treated as an obstacle for safety even before it is Occupied.
   bool mayBeOccupied(std::size_t i) const noexcept { return observed(i) && logodds_[i] > 0; }
@@ -105,6 +107,7 @@ class OccupancyGrid {
   Vec3 origin_ = Vec3::Zero();
   Cell dims_ = Cell::Zero();
   std::vector<std::int8_t> logodds_;
+  std::size_t observed_count_ = 0;
   std::int8_t hit_q_ = 0, miss_q_ = 0, min_q_ = 0, max_q_ = 0, occ_q_ = 0, free_q_ = 0;
   Bitset touched_, hit_;  // this frame's cells
   std::vector<std::uint32_t> touched_list_;

@@ -1,6 +1,6 @@
 # Tests of harness/dense (the dense baseline) and of `omnitopo bench`.
 find_package(nlohmann_json REQUIRED)
-add_executable(dense_tests test_ray_cast.cpp test_dense_explorer.cpp)
+add_executable(dense_tests test_ray_cast.cpp test_dense_explorer.cpp test_frontier_map.cpp)
 target_link_libraries(dense_tests PRIVATE omnitopo_bench rapidcheck rapidcheck_gtest GTest::gtest_main)
 gtest_discover_tests(dense_tests TEST_PREFIX "dense." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_executable(test_bench_cli test_bench_cli.cpp)

@@ -89,6 +89,16 @@ void expectFrontierMatchesRecomputation(const DenseExplorer& ex) {
   EXPECT_EQ(mismatches, 0u);
 }
 
+// A finished run left no cluster out for good without one more pass over the dormant ones.
+void expectFinishedOnlyAfterAPassOverTheDormant(const DenseExplorer& ex) {
+  const DenseStats& st = ex.stats();
+  EXPECT_EQ(st.dormant_cells_left, ex.frontiers().dormantCount());
+  if (st.dormant_cells_left > 0) {
+    EXPECT_GE(st.wakes, 1u);
+  }
+  EXPECT_EQ(st.dormant_clusters, st.dormant_no_viewpoint + st.dormant_unreachable + st.dormant_not_cleared);
+}
+
 }  // namespace
 
 // Without noise the map is exact up to the grids' discretisation: a free cell's centre may lie in an occupied
@@ -106,6 +116,7 @@ TEST(DenseExplorer, exactSensorCorridorFinishesAndItsFreeCellsAreFree) {
   EXPECT_LE(d.in_obstacles, d.free_cells / 1000) << d.in_obstacles << " of " << d.free_cells;
   EXPECT_LE(d.deepest_m, 0.18) << d.in_obstacles << " of " << d.free_cells;
   expectFrontierMatchesRecomputation(*run.explorer);
+  expectFinishedOnlyAfterAPassOverTheDormant(*run.explorer);
 }
 
 // With the default noise (range sigma 0.011 r², 0.5% outliers, 2% dropouts) the tolerance is that of the noise:
@@ -122,6 +133,7 @@ TEST(DenseExplorer, noisySensorCorridorFinishesAndItsFreeCellsAreFreeUpToTheNois
   EXPECT_LE(d.in_obstacles, d.free_cells / 200) << d.in_obstacles << " of " << d.free_cells;
   EXPECT_LE(d.deepest_m, 0.4) << d.in_obstacles << " of " << d.free_cells;
   expectFrontierMatchesRecomputation(*run.explorer);
+  expectFinishedOnlyAfterAPassOverTheDormant(*run.explorer);
 }
 
 }  // namespace omnitopo::dense
