@@ -35,6 +35,7 @@ Status ExplorerConfig::validate() const {
   if (!(std::isfinite(attempt_grace_s) && attempt_grace_s >= 0.0))
     return Error{"must be finite and ≥ 0", "explorer.attempt_grace_s"};
   if (!positive(progress_timeout_s)) return Error{"must be finite and positive", "explorer.progress_timeout_s"};
+  if (visit_wait_frames < 0) return Error{"must be ≥ 0", "explorer.visit_wait_frames"};
   if (local_motion == LocalMotion::Optimised) return local.validate();
   return Ok{};
 }
@@ -213,6 +214,7 @@ void Explorer::dropTarget() {
   target_ = NodeId{};
   invalid_streak_ = 0;
   blocked_streak_ = 0;
+  visit_waits_ = 0;
 }
 
 void Explorer::failAttempt(NodeId target) {
@@ -334,7 +336,13 @@ Result<Step> Explorer::step(const Frame& frame) {
     OMNITOPO_EXPECTS("EXPL-2", goal != nullptr && goal->type == NodeType::Frontier);
     const double dist = (goal->position_W - position).head<2>().norm();
     const bool at_rest = t >= trajectory_.endTime() || trajectory_.velocity(t).norm() < 1e-9;
-    if (dist <= cfg_.reach_radius && at_rest) {
+    const float near = *std::min_element(D.ranges().begin(), D.ranges().end());
+    const bool clean = near >= cfg_.graph.visibility.corridor_half_width;
+    if (dist <= cfg_.reach_radius && at_rest && !clean && visit_waits_ < cfg_.visit_wait_frames) {
+      ++visit_waits_;
+      ++stats_.visit_waits;
+    } else if (dist <= cfg_.reach_radius && at_rest) {
+      OMNITOPO_EXPECTS("EXPL-4", clean || visit_waits_ >= cfg_.visit_wait_frames);
       auto r = graph_.visit(target_, position, D);
       if (!r.ok()) return r.error();
       ++stats_.visits;

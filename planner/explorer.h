@@ -40,6 +40,10 @@ struct ExplorerConfig {
   int max_attempts = 3;              ///< a target not reached after this many attempts is removed
   double attempt_grace_s = 3.0;      ///< an attempt fails when the trajectory ended this long ago, seconds
   double progress_timeout_s = 6.0;   ///< or when the vehicle came no nearer to its target for this long, seconds
+  /// At its target, at rest, the vehicle does not visit from a frame with a return nearer than the sight
+  /// corridor's half-width (an outlier pair there blocks every sight line of the visit); it waits up to this many
+  /// frames for one without (0: visit at once).
+  int visit_wait_frames = 3;
   LocalMotion local_motion = LocalMotion::Optimised;  ///< the certified local planner; Follower: the reference
   LocalPlannerConfig local;  ///< its v_max and a_max are this config's (set by Explorer::create)
 
@@ -52,6 +56,7 @@ struct ExplorerConfig {
 struct ExplorerStats {
   std::size_t iterations = 0;
   std::size_t visits = 0;
+  std::size_t visit_waits = 0;  ///< frames a visit waited for a frame without a return inside the corridor
   std::size_t replans = 0;
   std::size_t atsp_calls = 0;
   std::size_t removed_by_correction = 0;
@@ -119,6 +124,7 @@ class Explorer : public ExplorationPolicy {
   NodeId plan_origin_;     // the node the current plan starts on (invalid: between nodes)
   int invalid_streak_ = 0;
   int blocked_streak_ = 0;
+  int visit_waits_ = 0;  // frames waited at the current target
   double last_stamp_ = -1e300;
   double plan_start_ = -1e300;  // when the current plan's own pieces start (after braking)
   bool finished_ = false;

@@ -147,6 +147,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("blocked_height", ex.blocked_height)
              .field("blocked_confirmations", ex.blocked_confirmations).field("max_attempts", ex.max_attempts)
              .field("attempt_grace_s", ex.attempt_grace_s).field("progress_timeout_s", ex.progress_timeout_s)
+             .field("visit_wait_frames", ex.visit_wait_frames)
              .choice("local_motion", {{"optimised", [&] { ex.local_motion = planner::LocalMotion::Optimised; }},
                                       {"follower", [&] { ex.local_motion = planner::LocalMotion::Follower; }}})
              .choice("local_backend", {{"nlopt", [&] { ex.local.backend = trajopt::Backend::NLopt; }},
@@ -197,7 +198,8 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("viewpoint_min_visible_fraction", d.viewpoint.min_visible_fraction)
              .field("safety_margin", d.safety_margin).field("covered_fraction", d.covered_fraction)
              .field("blocked_confirmations", d.blocked_confirmations)
-             .field("blocked_lookahead_s", d.blocked_lookahead_s).field("atsp_node_limit", d.atsp_node_limit);
+             .field("blocked_lookahead_s", d.blocked_lookahead_s).field("atsp_node_limit", d.atsp_node_limit)
+             .field("stranded_plans", d.stranded_plans).field("wake_min_new_m3", d.wake_min_new_m3);
        }},
   };
   for (const auto& kv : root) {

@@ -65,6 +65,7 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"removed_by_correction", st.removed_by_correction},
                 {"unreachable_removed", st.unreachable_removed},
                 {"visits", st.visits},
+                {"visit_waits", st.visit_waits},
                 {"replans", st.replans},
                 {"atsp_calls", st.atsp_calls},
                 {"blocked_stops", st.blocked_stops},

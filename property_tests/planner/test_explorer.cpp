@@ -1,4 +1,5 @@
-// The explorer's reaction to a way found blocked in flight (spec/planner.md EXPL-3).
+// The explorer's reaction to a way found blocked in flight (spec/planner.md EXPL-3), to a frame with a return at
+// the rig when it visits (EXPL-4), and its optimised motion near the flight bounds (EXPL-6).
 
 #include <cmath>
 #include <numbers>
@@ -97,4 +98,40 @@ TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
   }
   ASSERT_NE(ex.graph().find(north), nullptr) << "removed, not visited";
   EXPECT_EQ(ex.graph().find(north)->type, NodeType::Waypoint);
+}
+
+namespace {
+
+// Flies to the first target exactly as commanded; while the vehicle is at rest every frame has a return 0.1 m
+// beside it (three points, so that min_support keeps it). Returns visit_waits when the first visit was made.
+std::size_t waitsBeforeFirstVisit(int visit_wait_frames, bool near_return) {
+  ExplorerConfig cfg;
+  cfg.local_motion = LocalMotion::Follower;
+  cfg.correction_range = 0.0;
+  cfg.visit_wait_frames = visit_wait_frames;
+  Explorer ex = Explorer::create(cfg, noClock).value();
+  Vec3 position = Vec3::Zero();
+  for (int k = 0; k < 400 && ex.stats().visits == 0; ++k) {
+    const double t = 0.1 * k;
+    if (k > 0) position = ex.trajectory().position(t);
+    Frame f = frameAt(t, position, std::nullopt);
+    if (near_return && k > 0 && ex.trajectory().velocity(t).norm() < 1e-9)
+      for (int q = 0; q < 3; ++q) f.points_B.push_back(Vec3(0.1 + 0.001 * q, 0.0, 0.0).cast<float>());
+    EXPECT_TRUE(ex.step(f).ok());
+  }
+  EXPECT_EQ(ex.stats().visits, 1u);
+  return ex.stats().visit_waits;
+}
+
+}  // namespace
+
+// spec: EXPL-4
+TEST(Explorer, aVisitWaitsForAFrameWithoutAReturnInsideTheSightCorridor) {
+  // A return 0.1 m from the rig lies inside the sight corridor (0.25 m): every sight line of a visit from that
+  // frame would be blocked. The visit waits visit_wait_frames frames for a clean one, then is made anyway; with
+  // clean frames it is made at once.
+  EXPECT_EQ(waitsBeforeFirstVisit(3, true), 3u);
+  EXPECT_EQ(waitsBeforeFirstVisit(1, true), 1u);
+  EXPECT_EQ(waitsBeforeFirstVisit(0, true), 0u);
+  EXPECT_EQ(waitsBeforeFirstVisit(3, false), 0u);
 }
