@@ -23,7 +23,8 @@ Status DenseConfig::validate() const {
   if (atsp_node_limit < 1) return Error{"must be at least 1", "dense.atsp_node_limit"};
   if (atsp_max_viewpoints < 1) return Error{"must be at least 1", "dense.atsp_max_viewpoints"};
   if (stranded_plans < 1) return Error{"must be at least 1", "dense.stranded_plans"};
-  if (!(std::isfinite(wake_min_new_m3) && wake_min_new_m3 >= 0.0)) return Error{"must be >= 0", "dense.wake_min_new_m3"};
+  if (!(std::isfinite(wake_min_new_m3) && wake_min_new_m3 >= 0.0))
+    return Error{"must be >= 0", "dense.wake_min_new_m3"};
   return Ok{};
 }
 
@@ -59,8 +60,7 @@ bool DenseExplorer::wakeDormant() {
   if (frontiers_.dormantCount() == 0) return false;
   const double cell_m3 = std::pow(grid_.resolution(), 3);
   const std::size_t observed = grid_.observedCount();
-  if (observed_at_wake_ &&
-      static_cast<double>(observed - *observed_at_wake_) * cell_m3 < cfg_.wake_min_new_m3)
+  if (observed_at_wake_ && static_cast<double>(observed - *observed_at_wake_) * cell_m3 < cfg_.wake_min_new_m3)
     return false;
   observed_at_wake_ = observed;
   ++stats_.wakes;

@@ -68,8 +68,8 @@ struct DenseStats {
   std::size_t wakes = 0;                ///< passes over the dormant clusters
   std::size_t woken_cells = 0;          ///< dormant cells those passes woke
   std::size_t dormant_cells_left = 0;   ///< dormant frontier cells when it finished
-  std::size_t last_clusters = 0;     ///< clusters at the last plan
-  std::size_t no_start = 0;          ///< plans skipped: no traversable column near the vehicle
+  std::size_t last_clusters = 0;        ///< clusters at the last plan
+  std::size_t no_start = 0;             ///< plans skipped: no traversable column near the vehicle
 };
 
 /// The policy.
