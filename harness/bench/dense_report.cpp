@@ -61,7 +61,8 @@ nlohmann::json denseReport(const std::string& world, std::uint64_t seed, const e
                 {"arrivals", st.arrivals},
                 {"covered_replans", st.covered_replans},
                 {"blocked_stops", st.blocked_stops},
-                {"no_start", st.no_start}};
+                {"no_start", st.no_start},
+                {"retreats", st.retreats}};
   j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
   return j;
 }

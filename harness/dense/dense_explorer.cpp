@@ -23,6 +23,8 @@ Status DenseConfig::validate() const {
   if (atsp_node_limit < 1) return Error{"must be at least 1", "dense.atsp_node_limit"};
   if (atsp_max_viewpoints < 1) return Error{"must be at least 1", "dense.atsp_max_viewpoints"};
   if (stranded_plans < 1) return Error{"must be at least 1", "dense.stranded_plans"};
+  if (!(std::isfinite(retreat_radius_m) && retreat_radius_m >= 0.5))
+    return Error{"must be >= 0.5", "dense.retreat_radius_m"};
   if (!(std::isfinite(wake_min_new_m3) && wake_min_new_m3 >= 0.0))
     return Error{"must be >= 0", "dense.wake_min_new_m3"};
   return Ok{};
@@ -112,7 +114,11 @@ void DenseExplorer::plan(const Vec3& position, double t, Step& out) {
   };
 
   std::vector<FrontierCluster> clusters = frontiers_.clusters(grid_, cfg_.cluster);
-  const std::optional<Column> start = slice_->nearestTraversable(from, 0.5);
+  std::optional<Column> start = slice_->nearestTraversable(from, 0.5);
+  if (!start) {
+    start = slice_->nearestByOpenLine(grid_, from, cfg_.retreat_radius_m);
+    stats_.retreats += start ? 1 : 0;
+  }
   if (clusters.empty() && start && wakeDormant()) clusters = frontiers_.clusters(grid_, cfg_.cluster);
   stats_.last_clusters = clusters.size();
   if (clusters.empty()) {

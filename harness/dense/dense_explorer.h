@@ -39,6 +39,10 @@ struct DenseConfig {
   /// Plans in a row with no viewpoint reachable before the unreachable clusters are made dormant (the vehicle holds
   /// meanwhile; a start column hemmed in by noise usually frees itself within a few frames).
   int stranded_plans = 10;
+  /// When no traversable column lies within 0.5 m of the vehicle (fresh depth has closed its own), a plan starts
+  /// from the nearest one within this radius that a straight line at the flight height reaches without meeting a
+  /// cell that may be occupied, metres.
+  double retreat_radius_m = 2.0;
   /// Volume the map must have observed since the last pass over the dormant clusters before another, m³.
   double wake_min_new_m3 = 2.0;
   std::uint64_t seed = 1;  ///< ATSP local search
@@ -70,6 +74,7 @@ struct DenseStats {
   std::size_t dormant_cells_left = 0;   ///< dormant frontier cells when it finished
   std::size_t last_clusters = 0;        ///< clusters at the last plan
   std::size_t no_start = 0;             ///< plans skipped: no traversable column near the vehicle
+  std::size_t retreats = 0;             ///< plans that started from a column beyond 0.5 m (retreat_radius_m)
 };
 
 /// The policy.

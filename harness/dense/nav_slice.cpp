@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <utility>
+#include <vector>
 
 namespace omnitopo::dense {
 
@@ -74,6 +76,33 @@ std::optional<Column> NavSlice::nearestTraversable(const Vec3& p, double radius)
       }
     }
   return best;
+}
+
+std::optional<Column> NavSlice::nearestByOpenLine(const OccupancyGrid& grid, const Vec3& p, double radius) const {
+  const Column c = columnOf(p);
+  const int r = static_cast<int>(std::ceil(radius / res_));
+  const Vec3 from(p.x(), p.y(), z_);
+  std::vector<std::pair<double, Column>> candidates;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const Column n = c + Column(dx, dy);
+      const double d = (centre(n) - from).norm();
+      if (d <= radius && traversable(n)) candidates.emplace_back(d, n);
+    }
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && (a.second.y() < b.second.y() ||
+                                                        (a.second.y() == b.second.y() && a.second.x() < b.second.x())));
+  });
+  for (const auto& [d, n] : candidates) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(d / (0.25 * res_))));
+    bool open = true;
+    for (int k = 0; k <= steps && open; ++k) {
+      const Cell cell = grid.cellOf(from + (centre(n) - from) * (static_cast<double>(k) / steps));
+      open = grid.inGrid(cell) && !grid.mayBeOccupied(grid.index(cell));
+    }
+    if (open) return n;
+  }
+  return std::nullopt;
 }
 
 bool NavSlice::lineClear(const Vec3& a, const Vec3& b) const {

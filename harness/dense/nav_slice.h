@@ -38,6 +38,10 @@ class NavSlice {
   bool traversable(const Column& c) const noexcept { return inSlice(c) && free_[flat(c)] != 0; }
   /// The traversable column nearest to p within `radius` metres, if any.
   std::optional<Column> nearestTraversable(const Vec3& p, double radius) const;
+  /// The traversable column nearest to p within `radius` metres whose centre the straight segment from p at the
+  /// flight height reaches without meeting a cell that may be occupied (the way out for a vehicle whose own
+  /// column the map no longer holds traversable), if any.
+  std::optional<Column> nearestByOpenLine(const OccupancyGrid& grid, const Vec3& p, double radius) const;
   /// Every column the horizontal segment a -> b crosses is traversable.
   bool lineClear(const Vec3& a, const Vec3& b) const;
 

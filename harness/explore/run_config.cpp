@@ -199,7 +199,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("safety_margin", d.safety_margin).field("covered_fraction", d.covered_fraction)
              .field("blocked_confirmations", d.blocked_confirmations)
              .field("blocked_lookahead_s", d.blocked_lookahead_s).field("atsp_node_limit", d.atsp_node_limit)
-             .field("stranded_plans", d.stranded_plans).field("wake_min_new_m3", d.wake_min_new_m3);
+             .field("stranded_plans", d.stranded_plans).field("retreat_radius_m", d.retreat_radius_m).field("wake_min_new_m3", d.wake_min_new_m3);
        }},
   };
   for (const auto& kv : root) {
