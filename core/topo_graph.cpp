@@ -168,16 +168,10 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   return false;
 }
 
-VisibilityConfig TopoGraph::thinVisibility() const {
-  VisibilityConfig thin = cfg_.visibility;
-  thin.corridor_half_width = cfg_.visibility.target_check_half_width;
-  return thin;
-}
-
 bool TopoGraph::crowdedFrom(NodeId w, const Vec3& p) const {
   if (cfg_.min_node_spacing <= 0.0) return false;
   const Node& wn = nodes_[w.value];
-  const VisibilityConfig thin = thinVisibility();
+  const VisibilityConfig thin = cfg_.visibility.thin();
   for (NodeId o : index_.within(p, cfg_.min_node_spacing, [&](NodeId i) { return nodes_[i.value].position_W; })) {
     if (sightLine(wn.descriptor, geometry_, wn.position_W, nodes_[o.value].position_W, cfg_.descriptor.height, thin) !=
         Sight::BlockedByObstacle)
@@ -232,10 +226,10 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   for (NodeId f : report.added) {
     OMNITOPO_ENSURES("GRAPH-11", !observedByWaypoints(nodes_[f.value].position_W, wid));
     for (NodeId o : index_.within(nodes_[f.value].position_W, cfg_.min_node_spacing, positionOf))
-      OMNITOPO_ENSURES("GRAPH-11",
-                       o.value >= f.value || (o != wid && sightLine(nodes_[wid.value].descriptor, geometry_, origin,
-                                                                    nodes_[o.value].position_W, cfg_.descriptor.height,
-                                                                    thinVisibility()) == Sight::BlockedByObstacle));
+      OMNITOPO_ENSURES("GRAPH-11", o.value >= f.value ||
+                                       (o != wid && sightLine(nodes_[wid.value].descriptor, geometry_, origin,
+                                                              nodes_[o.value].position_W, cfg_.descriptor.height,
+                                                              cfg_.visibility.thin()) == Sight::BlockedByObstacle));
     OMNITOPO_ENSURES("GRAPH-11", !cfg_.bounds || cfg_.bounds->contains(nodes_[f.value].position_W));
   }
   for (NodeId other : report.connected) {
@@ -302,7 +296,7 @@ Result<TargetCheck> TopoGraph::checkTarget(NodeId target, const Vec3& position_W
   if (!t) return Error{"no such node (never added, or removed)", idText(target)};
   if (Status s = checkPosition(position_W, "check position"); !s) return s.error();
   if (Status s = checkDescriptor(D, "check descriptor"); !s) return s.error();
-  const VisibilityConfig thin = thinVisibility();
+  const VisibilityConfig thin = cfg_.visibility.thin();
   const Sight sight = sightLine(D, geometry_, position_W, t->position_W, cfg_.descriptor.height, thin);
   // An invalid target has a real return nearer than the target plus the check's half-width.
   const double r = (t->position_W - position_W).head<2>().norm();

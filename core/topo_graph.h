@@ -140,8 +140,6 @@ class TopoGraph {
   explicit TopoGraph(const GraphConfig& cfg);
   Status checkDescriptor(const Descriptor& D, const char* where) const;
   Status checkPosition(const Vec3& p, const char* where) const;
-  /// The visibility config with the thin corridor of node correction (VIS-4), for "is there an obstacle" checks.
-  VisibilityConfig thinVisibility() const;
   Node* live(NodeId id);
   NodeId newNode(NodeType type, const Vec3& p, NodeId parent);
   void addEdge(NodeId a, NodeId b);

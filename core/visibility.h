@@ -25,6 +25,12 @@ struct VisibilityConfig {
   /// w of node correction's check (Corridor rule): is there an obstacle on the line to the target, not "is the
   /// corridor wide enough" — a target near a wall, seen with fresh noise, must not be deleted. Metres, ≥ 0.
   double target_check_half_width = 0.05;
+  /// This config with corridor_half_width = target_check_half_width (VIS-4), for "is there an obstacle" checks.
+  VisibilityConfig thin() const {
+    VisibilityConfig t = *this;
+    t.corridor_half_width = target_check_half_width;
+    return t;
+  }
   Status validate() const;
 };
 

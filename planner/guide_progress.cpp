@@ -1,28 +1,14 @@
 #include "planner/guide_progress.h"
 
-#include <algorithm>
-#include <limits>
-
 #include "core/contract.h"
+#include "core/segment.h"
+#include "planner/local/front_end.h"
 
 namespace omnitopo::planner {
 
-double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double u = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + u * d - p).norm();
-}
-
 std::size_t firstNextNode(const std::vector<Vec3>& path, const Vec3& p) {
   OMNITOPO_EXPECTS("EXPL-6", !path.empty());
-  std::size_t next = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < path.size(); ++k)
-    if (const double d = distanceToSegment(p, path[k], path[k + 1]); d < best) {
-      best = d;
-      next = k + 1;
-    }
-  return next;
+  return nodeAfterNearestLeg(path, p);
 }
 
 std::size_t passNodes(const std::vector<Vec3>& path, const Vec3& p, std::size_t next) {

@@ -10,9 +10,6 @@
 
 namespace omnitopo::planner {
 
-/// Distance from p to the segment a-b, metres.
-double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b);
-
 /// The node to fly to when a path (≥ 1 node) is new: the one after the leg nearest p (lowest on ties); 0 for a
 /// path of one node.
 std::size_t firstNextNode(const std::vector<Vec3>& path, const Vec3& p);

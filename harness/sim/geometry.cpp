@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/segment.h"
+
 namespace omnitopo::sim {
 
 double distanceToBox(const Vec3& p, const Box& box) {
@@ -17,23 +19,8 @@ double distanceToCylinder(const Vec3& p, const Cylinder& cyl) {
   return std::hypot(radial, axial);
 }
 
-namespace {
-double distanceToSegment2(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-double distanceToSegment3(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-}  // namespace
-
 double clearanceInPassage(const Vec3& p, const Passage& passage) {
-  const double radial = passage.half_width - distanceToSegment2(p.head<2>(), passage.a, passage.b);
+  const double radial = passage.half_width - distanceToSegment(Eigen::Vector2d(p.head<2>()), passage.a, passage.b);
   const double axial = std::min(p.z() - passage.z_min, passage.z_max - p.z());
   return std::min(radial, axial);
 }
@@ -74,7 +61,7 @@ double distanceToTriangle(const Vec3& p, const Triangle& tri) {
   }
   const double denom = va + vb + vc;
   if (!(std::abs(denom) > 0.0)) {  // degenerate triangle: distance to its longest edge
-    return std::min({distanceToSegment3(p, a, b), distanceToSegment3(p, b, c), distanceToSegment3(p, a, c)});
+    return std::min({distanceToSegment(p, a, b), distanceToSegment(p, b, c), distanceToSegment(p, a, c)});
   }
   const double v = vb / denom;
   const double w = vc / denom;

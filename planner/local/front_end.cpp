@@ -7,16 +7,11 @@
 #include <numbers>
 #include <optional>
 
+#include "core/segment.h"
+
 namespace omnitopo::planner {
 
 namespace {
-
-double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 d = b - a;
-  const double L2 = d.squaredNorm();
-  const double s = L2 > 0.0 ? std::clamp((p - a).dot(d) / L2, 0.0, 1.0) : 0.0;
-  return (a + s * d - p).norm();
-}
 
 // The largest s in [0, 1] such that a + s (b - a) and the point `room` metres further on in the direction of
 // a-b both lie in box: each face is moved in by room times the direction's component towards it, so a window
@@ -50,17 +45,21 @@ Status FrontEndConfig::validate() const {
   return rrt.validate();
 }
 
+std::size_t nodeAfterNearestLeg(const std::vector<Vec3>& path, const Vec3& p) {
+  std::size_t next = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    if (const double d = distanceToSegment(p, path[k], path[k + 1]); d < best) {
+      best = d;
+      next = k + 1;
+    }
+  return next;
+}
+
 std::vector<Vec3> joinGuide(const Vec3& start, const std::vector<Vec3>& guide) {
   OMNITOPO_EXPECTS("LOCAL-3", !guide.empty());
-  std::size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < guide.size(); ++k)
-    if (const double d = distanceToSegment(start, guide[k], guide[k + 1]); d < best) {
-      best = d;
-      nearest = k + 1;
-    }
   std::vector<Vec3> out{start};
-  for (std::size_t k = nearest; k < guide.size(); ++k)
+  for (std::size_t k = nodeAfterNearestLeg(guide, start); k < guide.size(); ++k)
     if ((guide[k] - out.back()).norm() > 1e-9) out.push_back(guide[k]);
   if (out.size() == 1) out.push_back(start);
   return out;

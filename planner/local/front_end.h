@@ -36,6 +36,9 @@ struct FrontEndPath {
   bool escaped = false;            ///< the start was free only without the margin: the first segment leads out
 };
 
+/// k + 1 for the segment k of path nearest p (the lowest k on ties); 0 for a path of one point.
+std::size_t nodeAfterNearestLeg(const std::vector<Vec3>& path, const Vec3& p);
+
 /// [start, guide[k+1], ..., guide.back()] where segment k of the guide is the one nearest start (a guide of one
 /// point: [start, guide[0]]); repeated points dropped. Precondition: guide not empty.
 std::vector<Vec3> joinGuide(const Vec3& start, const std::vector<Vec3>& guide);

@@ -266,8 +266,7 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
       RC_ASSERT(!g.observedByWaypoints(n->position_W, f));  // GRAPH-11
       // GRAPH-11: a node within min_node_spacing is one the visit saw behind an obstacle, never the waypoint.
       const Node& w = *g.find(f);
-      VisibilityConfig thin = cfg.visibility;
-      thin.corridor_half_width = cfg.visibility.target_check_half_width;
+      const VisibilityConfig thin = cfg.visibility.thin();
       auto hidden = [&](NodeId o) {
         return o != f && sightLine(w.descriptor, g.geometry(), w.position_W, g.find(o)->position_W,
                                    cfg.descriptor.height, thin) == Sight::BlockedByObstacle;
@@ -344,8 +343,7 @@ TEST(TopoGraph, spacingIgnoresANodeTheVisitSeesBehindAWall) {
   const Vec3 behind_wall = c + Vec3(0, 0.9, 0), in_corridor = c + Vec3(0.5, 0.3, 0);
   ASSERT_LT((behind_wall - c).norm(), cfg.min_node_spacing);
   ASSERT_FALSE(scene.occupied(behind_wall.x(), behind_wall.y()));
-  VisibilityConfig thin = cfg.visibility;
-  thin.corridor_half_width = cfg.visibility.target_check_half_width;
+  const VisibilityConfig thin = cfg.visibility.thin();
   const Descriptor d = scene.descriptorAt(1, 0, cfg.descriptor);
   ASSERT_EQ(sightLine(d, SectorGeometry(d.size()), Vec3(1, 0, 1), behind_wall, cfg.descriptor.height, thin),
             Sight::BlockedByObstacle);

@@ -25,6 +25,15 @@ void assertFreePolyline(const LocalGrid& grid, const std::vector<Vec3>& path, do
     RC_ASSERT(ompl_front::segmentValid(path[k], path[k + 1], free, 0.5 * grid.config().resolution));
 }
 
+// The default grid built from a frame at the origin that sees a 0.3 m square patch (x constant) centred at c.
+LocalGrid gridOfPatchAt(const Vec3& c) {
+  std::vector<Vec3> pts;
+  scene::addPatch(pts, c);
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  EXPECT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  return grid;
+}
+
 }  // namespace
 
 // spec: LOCAL-3
@@ -144,10 +153,7 @@ TEST(FrontEnd, aTargetBesideAWallMovesToTheNearestFreePoint) {
 TEST(FrontEnd, anEndAtRestMovesAwayFromANearSurface) {
   // A target 0.32 m before a surface is free (bound 0.27 m) but without goal_margin_m: a visit there would find
   // every corridor of the vehicle's width along the surface blocked. The end moves to where it has the margin.
-  std::vector<Vec3> pts;
-  scene::addPatch(pts, Vec3(1.82, 0, 0));
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
-  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  const LocalGrid grid = gridOfPatchAt(Vec3(1.82, 0, 0));
   const FrontEndConfig cfg;
   const Vec3 target(1.5, 0, 0);
   ASSERT_TRUE(grid.free(target, cfg.margin_m));
@@ -163,10 +169,7 @@ TEST(FrontEnd, anEndAtRestMovesAwayFromANearSurface) {
 // spec: LOCAL-3
 TEST(FrontEnd, aStartFreeOnlyWithoutTheMarginLeadsStraightOut) {
   // A surface 0.23 m ahead: the start's bound (0.17 m) is above the radius but below radius + margin.
-  std::vector<Vec3> pts;
-  scene::addPatch(pts, Vec3(0.23, 0, 0));
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
-  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  const LocalGrid grid = gridOfPatchAt(Vec3(0.23, 0, 0));
   const FrontEndConfig cfg;
   ASSERT_TRUE(grid.free(Vec3::Zero()));
   ASSERT_FALSE(grid.free(Vec3::Zero(), cfg.margin_m));
@@ -186,10 +189,7 @@ TEST(FrontEnd, aStartFreeOnlyWithoutTheMarginLeadsStraightOut) {
 
 // spec: LOCAL-3
 TEST(FrontEnd, startInsideAnObstacleIsAnError) {
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
-  std::vector<Vec3> pts;
-  scene::addPatch(pts, Vec3(0.05, 0, 0));
-  ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
+  const LocalGrid grid = gridOfPatchAt(Vec3(0.05, 0, 0));
   EXPECT_EQ(frontEndPath(grid, Vec3::Zero(), {Vec3(2, 0, 0)}, FrontEndConfig{}).error().where, "front_end.start");
   FrontEndConfig bad;
   bad.rrt.seed = 0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "core/segment.h"
 #include "planner/guide_progress.h"
 
 using namespace omnitopo;
