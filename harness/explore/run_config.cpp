@@ -37,6 +37,10 @@ Status RunConfig::validate() const {
                      " differs from the sensor's " + std::to_string(sensor.d_max) + " (set sensor.d_max only)",
                  "descriptor.d_max"};
   if (sim.physics_step_s > sensor.periodS()) return Error{"must not exceed the sensor period", "sim.physics_step_s"};
+  if (explorer.local.grid.vehicle_radius != vehicle.radius)
+    return Error{"the local planner's vehicle radius " + std::to_string(explorer.local.grid.vehicle_radius) +
+                     " differs from the vehicle's " + std::to_string(vehicle.radius),
+                 "vehicle.radius"};
   return Ok{};
 }
 
@@ -153,6 +157,17 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .choice("local_backend", {{"nlopt", [&] { ex.local.backend = trajopt::Backend::NLopt; }},
                                        {"ipopt", [&] { ex.local.backend = trajopt::Backend::Ipopt; }}});
        }},
+      {"local_planner", [&](Section& s) {
+         auto& lp = ex.local;
+         s.field("grid_size_xy", lp.grid.size_xy).field("grid_size_z", lp.grid.size_z)
+             .field("grid_resolution", lp.grid.resolution).field("grid_min_support", lp.grid.min_support)
+             .field("grid_near_support_m2", lp.grid.near_support_m2).field("horizon_m", lp.front_end.horizon_m)
+             .field("limit_fraction", lp.limit_fraction).field("cruise_fraction", lp.cruise_fraction)
+             .field("knot_interval_s", lp.knot_interval_s).field("clearance_safe_m", lp.clearance_safe_m)
+             .field("clearance_hard_m", lp.clearance_hard_m).field("field_margin_m", lp.field_margin_m)
+             .field("attempts", lp.attempts).field("follower_speed_fraction", lp.follower_speed_fraction)
+             .field("keep_min_remaining_s", lp.keep_min_remaining_s);
+       }},
       {"descriptor", [&](Section& s) {
          double d_max = g.descriptor.d_max;
          s.field("sector_deg", g.descriptor.sector_deg).field("height", g.descriptor.height)
@@ -214,6 +229,8 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
   }
   // The descriptor sees what the sensor returns: its d_max follows the sensor unless given explicitly.
   if (!d_max_given) g.descriptor.d_max = cfg.sensor.d_max;
+  // The local planner certifies clearance for the vehicle the simulator flies.
+  ex.local.grid.vehicle_radius = cfg.vehicle.radius;
   if (Status s = cfg.validate(); !s) return Error{s.error().message, source + ": " + s.error().where};
   return cfg;
 }

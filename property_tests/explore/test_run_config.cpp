@@ -27,3 +27,22 @@ TEST(RunConfig, overridesAndErrorsWithLines) {
   EXPECT_NE(invalid.error().where.find("explorer.v_max"), std::string::npos);
   EXPECT_FALSE(explore::loadRunConfig("/nonexistent/config.yaml").ok());
 }
+
+TEST(RunConfig, localPlannerSectionAndTheVehicleRadiusReachTheLocalPlanner) {
+  auto ok = explore::parseRunConfig(
+      "vehicle:\n  radius: 0.2\nlocal_planner:\n  grid_size_z: 2.0\n  clearance_hard_m: 0.35\n", "c.yaml");
+  ASSERT_TRUE(ok.ok()) << ok.error().describe();
+  EXPECT_EQ(ok.value().explorer.local.grid.size_z, 2.0);
+  EXPECT_EQ(ok.value().explorer.local.clearance_hard_m, 0.35);
+  EXPECT_EQ(ok.value().explorer.local.grid.vehicle_radius, 0.2);  // certified for the vehicle that flies
+  // The hard clearance may not be below the vehicle: the error names the local planner's field.
+  auto thin = explore::parseRunConfig("vehicle:\n  radius: 0.4\n", "c.yaml");
+  ASSERT_FALSE(thin.ok());
+  EXPECT_NE(thin.error().where.find("clearance_hard_m"), std::string::npos) << thin.error().describe();
+  auto unknown = explore::parseRunConfig("local_planner:\n  window: 3\n", "c.yaml");
+  EXPECT_EQ(unknown.error().where, "c.yaml:2: local_planner.window");
+  // A config built in code that forgets the local planner's radius is refused.
+  explore::RunConfig mismatch = explore::defaultRunConfig();
+  mismatch.vehicle.radius = 0.2;
+  EXPECT_EQ(mismatch.validate().error().where, "vehicle.radius");
+}
