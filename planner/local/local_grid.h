@@ -27,7 +27,7 @@ namespace omnitopo::planner {
 /// Window size and resolution; validate() before use.
 struct LocalGridConfig {
   double size_xy = 6.0;          ///< window side in x and y, metres
-  double size_z = 3.0;           ///< window height, metres
+  double size_z = 2.0;           ///< window height, metres (level flight: a metre above and below the body)
   double resolution = 0.1;       ///< cell side, metres
   double vehicle_radius = 0.15;  ///< metres; free space is at least this far from every occupied cell
   double bound_range_m = 0.5;    ///< clearanceBound is exact up to this distance (less half a cell diagonal)
