@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/segment.h"
 #include "planner/guide_progress.h"
 
 namespace omnitopo::planner {
@@ -49,9 +50,7 @@ std::pair<double, std::size_t> remainingAlong(const std::vector<Vec3>& line, con
   double best = std::numeric_limits<double>::infinity(), rest = 0.0;
   std::size_t seg = 0;
   for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-    const Vec3 d = line[k + 1] - line[k];
-    const double u = d.squaredNorm() > 0.0 ? std::clamp((p - line[k]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    const Vec3 q = line[k] + u * d;
+    const Vec3 q = closestPointOnSegment(p, line[k], line[k + 1]);
     if (const double dist = (q - p).norm(); dist < best) {
       best = dist;
       seg = k;
@@ -336,20 +335,22 @@ Result<Step> Explorer::step(const Frame& frame) {
     OMNITOPO_EXPECTS("EXPL-2", goal != nullptr && goal->type == NodeType::Frontier);
     const double dist = (goal->position_W - position).head<2>().norm();
     const bool at_rest = t >= trajectory_.endTime() || trajectory_.velocity(t).norm() < 1e-9;
-    const float near = *std::min_element(D.ranges().begin(), D.ranges().end());
-    const bool clean = near >= cfg_.graph.visibility.corridor_half_width;
-    if (dist <= cfg_.reach_radius && at_rest && !clean && visit_waits_ < cfg_.visit_wait_frames) {
-      ++visit_waits_;
-      ++stats_.visit_waits;
-    } else if (dist <= cfg_.reach_radius && at_rest) {
-      OMNITOPO_EXPECTS("EXPL-4", clean || visit_waits_ >= cfg_.visit_wait_frames);
-      auto r = graph_.visit(target_, position, D);
-      if (!r.ok()) return r.error();
-      ++stats_.visits;
-      current_ = target_;
-      attempts_.erase(target_);
-      dropTarget();
-      need_plan = true;
+    if (dist <= cfg_.reach_radius && at_rest) {
+      const float near = *std::min_element(D.ranges().begin(), D.ranges().end());
+      const bool clean = near >= cfg_.graph.visibility.corridor_half_width;
+      if (!clean && visit_waits_ < cfg_.visit_wait_frames) {
+        ++visit_waits_;
+        ++stats_.visit_waits;
+      } else {
+        OMNITOPO_EXPECTS("EXPL-4", clean || visit_waits_ >= cfg_.visit_wait_frames);
+        auto r = graph_.visit(target_, position, D);
+        if (!r.ok()) return r.error();
+        ++stats_.visits;
+        current_ = target_;
+        attempts_.erase(target_);
+        dropTarget();
+        need_plan = true;
+      }
     } else {
       if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
       if (local_) guide_next_ = passNodes(guide_, position, guide_next_);

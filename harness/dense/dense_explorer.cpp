@@ -116,7 +116,9 @@ void DenseExplorer::plan(const Vec3& position, double t, Step& out) {
   std::vector<FrontierCluster> clusters = frontiers_.clusters(grid_, cfg_.cluster);
   std::optional<Column> start = slice_->nearestTraversable(from, 0.5);
   if (!start) {
-    start = slice_->nearestByOpenLine(grid_, from, cfg_.retreat_radius_m);
+    // The way out for a vehicle whose own column the map no longer holds traversable: a straight open line.
+    start = slice_->nearestTraversable(
+        from, cfg_.retreat_radius_m, [&](const Column& n) { return slice_->lineOpen(grid_, from, slice_->centre(n)); });
     stats_.retreats += start ? 1 : 0;
   }
   if (clusters.empty() && start && wakeDormant()) clusters = frontiers_.clusters(grid_, cfg_.cluster);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
-#include <utility>
-#include <vector>
 
 namespace omnitopo::dense {
 
@@ -60,7 +58,8 @@ void NavSlice::update(const OccupancyGrid& grid, const CellBox& box) {
     for (int x = x0; x <= x1; ++x) free_[flat(Column(x, y))] = evaluate(grid, Column(x, y)) ? 1 : 0;
 }
 
-std::optional<Column> NavSlice::nearestTraversable(const Vec3& p, double radius) const {
+std::optional<Column> NavSlice::nearestTraversable(const Vec3& p, double radius,
+                                                   const std::function<bool(const Column&)>& accept) const {
   const Column c = columnOf(p);
   const int r = static_cast<int>(std::ceil(radius / res_));
   std::optional<Column> best;
@@ -70,7 +69,7 @@ std::optional<Column> NavSlice::nearestTraversable(const Vec3& p, double radius)
       const Column n = c + Column(dx, dy);
       if (!traversable(n)) continue;
       const double d = (centre(n) - Vec3(p.x(), p.y(), z_)).norm();
-      if (d <= radius && d < best_d) {
+      if (d <= radius && d < best_d && (!accept || accept(n))) {
         best_d = d;
         best = n;
       }
@@ -78,31 +77,14 @@ std::optional<Column> NavSlice::nearestTraversable(const Vec3& p, double radius)
   return best;
 }
 
-std::optional<Column> NavSlice::nearestByOpenLine(const OccupancyGrid& grid, const Vec3& p, double radius) const {
-  const Column c = columnOf(p);
-  const int r = static_cast<int>(std::ceil(radius / res_));
-  const Vec3 from(p.x(), p.y(), z_);
-  std::vector<std::pair<double, Column>> candidates;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const Column n = c + Column(dx, dy);
-      const double d = (centre(n) - from).norm();
-      if (d <= radius && traversable(n)) candidates.emplace_back(d, n);
-    }
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.first < b.first || (a.first == b.first && (a.second.y() < b.second.y() ||
-                                                        (a.second.y() == b.second.y() && a.second.x() < b.second.x())));
-  });
-  for (const auto& [d, n] : candidates) {
-    const int steps = std::max(1, static_cast<int>(std::ceil(d / (0.25 * res_))));
-    bool open = true;
-    for (int k = 0; k <= steps && open; ++k) {
-      const Cell cell = grid.cellOf(from + (centre(n) - from) * (static_cast<double>(k) / steps));
-      open = grid.inGrid(cell) && !grid.mayBeOccupied(grid.index(cell));
-    }
-    if (open) return n;
+bool NavSlice::lineOpen(const OccupancyGrid& grid, const Vec3& a, const Vec3& b) const {
+  const Vec3 a0(a.x(), a.y(), z_), b0(b.x(), b.y(), z_);
+  const int steps = std::max(1, static_cast<int>(std::ceil((b0 - a0).norm() / (0.25 * res_))));
+  for (int k = 0; k <= steps; ++k) {
+    const Cell cell = grid.cellOf(a0 + (b0 - a0) * (static_cast<double>(k) / steps));
+    if (!grid.inGrid(cell) || grid.mayBeOccupied(grid.index(cell))) return false;
   }
-  return std::nullopt;
+  return true;
 }
 
 bool NavSlice::lineClear(const Vec3& a, const Vec3& b) const {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -36,12 +37,12 @@ class NavSlice {
   /// Centre of a column at the flight height.
   Vec3 centre(const Column& c) const noexcept;
   bool traversable(const Column& c) const noexcept { return inSlice(c) && free_[flat(c)] != 0; }
-  /// The traversable column nearest to p within `radius` metres, if any.
-  std::optional<Column> nearestTraversable(const Vec3& p, double radius) const;
-  /// The traversable column nearest to p within `radius` metres whose centre the straight segment from p at the
-  /// flight height reaches without meeting a cell that may be occupied (the way out for a vehicle whose own
-  /// column the map no longer holds traversable), if any.
-  std::optional<Column> nearestByOpenLine(const OccupancyGrid& grid, const Vec3& p, double radius) const;
+  /// The traversable column nearest to p within `radius` metres (the lowest y, then x, on ties) that `accept`,
+  /// when given, accepts; if any.
+  std::optional<Column> nearestTraversable(const Vec3& p, double radius,
+                                           const std::function<bool(const Column&)>& accept = {}) const;
+  /// No cell that may be occupied, and none outside the grid, lies on the segment a -> b at the flight height.
+  bool lineOpen(const OccupancyGrid& grid, const Vec3& a, const Vec3& b) const;
   /// Every column the horizontal segment a -> b crosses is traversable.
   bool lineClear(const Vec3& a, const Vec3& b) const;
 
