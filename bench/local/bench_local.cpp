@@ -1,5 +1,5 @@
-// bench_local: the local planner per call on realistic frames (DepthSensor on the built-in forest and tunnel,
-// noise on), both backends. Prints figures; asserts nothing. Build it from the release flavour.
+// bench_local: the local planner per call on realistic frames (DepthSensor on the built-in forest and tunnel and
+// on the shared darpa_tunnel, noise on), both backends. Prints figures; asserts nothing. Build it from the release flavour.
 //   BM_Plan/<world>/<backend>    one LocalPlanner::plan per problem, every call a new goal (no fast path): a
 //                                start in free space, a guide of two legs clear in the ground truth (like graph
 //                                edges), at rest or at 1 m/s along the first leg
@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <map>
 #include <optional>
@@ -19,7 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/sim/builtin_worlds.h"
+#include "harness/sim/world_source.h"
+#include "harness/sim/coverage.h"
 #include "harness/sim/sensor.h"
 #include "planner/local/local_planner.h"
 
@@ -58,7 +60,13 @@ const Scene& scene(const std::string& name) {
   static std::map<std::string, Scene> scenes;
   auto it = scenes.find(name);
   if (it != scenes.end()) return it->second;
-  sim::World world = sim::makeBuiltinWorld(name, 1).value();
+  // A name ending in .yaml is a world of the shared folder ($OMNITOPO_SHARED_DIR, else the configured one).
+  const char* shared = std::getenv("OMNITOPO_SHARED_DIR");
+  const std::string source =
+      name.size() > 5 && name.substr(name.size() - 5) == ".yaml"
+          ? (shared ? std::string(shared) : std::string(OMNITOPO_SHARED_DIR)) + "/worlds/" + name
+          : name;
+  sim::World world = sim::makeWorld(source, 1).value();
   sim::GroundTruth truth = sim::GroundTruth::build(world).value();
   Scene s{std::move(world), std::move(truth), {}};
   sim::DepthSensor sensor(sim::SensorConfig{});
@@ -73,10 +81,15 @@ const Scene& scene(const std::string& name) {
     }
     return std::optional<Vec3>();
   };
+  // Starts the vehicle can reach from the world's. A scanned world's box also holds open space the scan does not
+  // close: its problems keep frames as full as those of an exploration flight in it (darpa_tunnel's median frame
+  // there has about 10,000 points).
+  const sim::ReachableSet reach = sim::computeReachable(s.truth, s.world.start).value();
+  const std::size_t min_points = source == name ? 0 : 5000;
   while (s.problems.size() < 40) {
     const Vec3 p(lo.x() + (hi.x() - lo.x()) * u(rng), lo.y() + (hi.y() - lo.y()) * u(rng),
                  lo.z() + 0.8 + (hi.z() - lo.z() - 1.6) * u(rng));
-    if (!s.truth.isSphereFree(p, 0.5)) continue;
+    if (!s.truth.isSphereFree(p, 0.5) || !reach.centres.test(s.truth.index(s.truth.cellOf(p)))) continue;
     const auto via = leg(p);
     if (!via) continue;
     const auto goal = leg(*via);
@@ -84,6 +97,7 @@ const Scene& scene(const std::string& name) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = p;
     Problem pr{sensor.capture(s.truth, T, static_cast<double>(s.problems.size())), {}, {p, *via, *goal}};
+    if (pr.frame.points_B.size() < min_points) continue;
     pr.state.t = pr.frame.stamp_s;
     pr.state.p = p;
     if (s.problems.size() % 2 == 1) pr.state.v = (*via - p).normalized();
@@ -185,6 +199,7 @@ void BM_GridBuild(benchmark::State& state, const std::string& world) {
 
 BENCHMARK_CAPTURE(BM_GridBuild, forest, std::string("forest"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GridBuild, tunnel, std::string("tunnel"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GridBuild, darpa_tunnel, std::string("darpa_tunnel.yaml"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Plan, forest_nlopt, std::string("forest"), trajopt::Backend::NLopt)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(80);
@@ -201,6 +216,9 @@ BENCHMARK_CAPTURE(BM_Flight, forest_nlopt, std::string("forest"), trajopt::Backe
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
 BENCHMARK_CAPTURE(BM_Flight, tunnel_nlopt, std::string("tunnel"), trajopt::Backend::NLopt)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
+BENCHMARK_CAPTURE(BM_Flight, darpa_tunnel_nlopt, std::string("darpa_tunnel.yaml"), trajopt::Backend::NLopt)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
 BENCHMARK_CAPTURE(BM_Flight, forest_ipopt, std::string("forest"), trajopt::Backend::Ipopt)

@@ -11,6 +11,8 @@ Status CertificateConfig::validate() const {
   if (!positive(v_max)) return Error{"must be finite and positive", "certificate.v_max"};
   if (!positive(a_max)) return Error{"must be finite and positive", "certificate.a_max"};
   if (!(positive(sample_dt) && sample_dt <= 0.01)) return Error{"must be in (0, 0.01] s", "certificate.sample_dt"};
+  if (!(std::isfinite(exact_clearance_m) && exact_clearance_m >= 0.0))
+    return Error{"must be finite and ≥ 0", "certificate.exact_clearance_m"};
   return Ok{};
 }
 
@@ -23,14 +25,30 @@ Certificate certify(const Trajectory& traj, const LocalGrid& grid, const Certifi
   c.min_clearance_m = std::numeric_limits<double>::infinity();
   c.inside_window = true;
   bool finite = true;
+  // clearanceBound is 1-Lipschitz inside the window: a sample at distance d from the last one read (the anchor)
+  // has at least the anchor's bound less d. Such a sample is read only when that falls below `exact`, so every
+  // sample whose bound is below `exact` is read, and the verdict is the one of reading them all.
+  const double exact = std::max(cfg.exact_clearance_m, grid.config().vehicle_radius);
+  Vec3 anchor = Vec3::Zero();
+  double anchor_bound = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i <= steps; ++i) {
     const double t = steps == 0 ? t0 : t0 + span * static_cast<double>(i) / static_cast<double>(steps);
     const Vec3 p = traj.position(t), v = traj.velocity(t), a = traj.acceleration(t);
     finite = finite && p.allFinite() && v.allFinite() && a.allFinite();
     c.max_speed = std::max(c.max_speed, v.norm());
     c.max_acc = std::max(c.max_acc, a.norm());
-    c.min_clearance_m = std::min(c.min_clearance_m, grid.clearanceBound(p));
-    c.inside_window = c.inside_window && grid.inside(p);
+    const bool inside = grid.inside(p);
+    c.inside_window = c.inside_window && inside;
+    double bound = inside ? anchor_bound - (p - anchor).norm() : -std::numeric_limits<double>::infinity();
+    if (!(bound >= exact)) {
+      bound = grid.clearanceBound(p);
+      ++c.reads;
+      if (inside) {
+        anchor = p;
+        anchor_bound = bound;
+      }
+    }
+    c.min_clearance_m = std::min(c.min_clearance_m, bound);
   }
   c.samples = steps + 1;
   // A relative 1e-9 on the dynamic limits absorbs rounding of trajectories that sit exactly on them.

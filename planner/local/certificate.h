@@ -16,6 +16,9 @@ struct CertificateConfig {
   double v_max = 2.0;       ///< m/s
   double a_max = 2.0;       ///< m/s²
   double sample_dt = 0.01;  ///< seconds between samples, at most
+  /// min_clearance_m is exact when below this (and never below the vehicle radius's verdict); above it, a lower
+  /// bound on the samples' least clearanceBound that is itself at least this.
+  double exact_clearance_m = 0.3;
   /// Names the bad field.
   Status validate() const;
 };
@@ -24,8 +27,11 @@ struct CertificateConfig {
 struct Certificate {
   double max_speed = 0.0;        ///< m/s over the samples
   double max_acc = 0.0;          ///< m/s² over the samples
-  double min_clearance_m = 0.0;  ///< least LocalGrid::clearanceBound over the samples (negative: left the window)
+  /// Least LocalGrid::clearanceBound over the samples (negative: left the window) when that is below
+  /// CertificateConfig::exact_clearance_m; otherwise a lower bound on it of at least exact_clearance_m.
+  double min_clearance_m = 0.0;
   std::size_t samples = 0;
+  std::size_t reads = 0;  ///< samples whose clearanceBound was read (the others were bounded by a nearby one)
   bool inside_window = false;  ///< every sample inside the grid's window
   bool ok = false;             ///< all limits met: max_speed ≤ v_max, max_acc ≤ a_max, min_clearance ≥ radius
 };

@@ -128,17 +128,21 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   // Near the body a surface gives many points per cell but the outliers crowd too (their density grows as 1/r²):
   // the support needed grows the same way, max(min_support, ⌈near_support_m2 / r²⌉); for an integer support,
   // support ≥ ⌈x⌉ exactly when support ≥ x. The cell's own count often suffices: then no neighbour is read.
+  // In cells: the body at b (cell i's centre is at i + 0.5), range² r2 cells², the support needed n ≥ min_support
+  // and n·r2 ≥ near_support_m2 / resolution² (no division per cell).
+  const Vec3 b = (c - origin_) / r - Vec3::Constant(0.5);
+  const double near_cells = cfg_.near_support_m2 / (r * r), r2_min = 1e-6 / (r * r);
+  auto enough = [&](int n, double r2) { return n >= cfg_.min_support && n * r2 >= near_cells; };
   auto supported = [&](int i, int j, int k, std::size_t at) {
-    const double r2 = std::max((centre(i, j, k) - c).squaredNorm(), 1e-6);
-    const double needed = std::max<double>(cfg_.min_support, cfg_.near_support_m2 / r2);
-    if (cells_[at] >= needed) return true;  // not marked yet: the word is the count
+    const double r2 = std::max(Vec3(i - b.x(), j - b.y(), k - b.z()).squaredNorm(), r2_min);
+    if (enough(cells_[at], r2)) return true;  // not marked yet: the word is the count
     int support = 0;
     for (int dk = std::max(0, k - 1); dk <= std::min(nz_ - 1, k + 1); ++dk)
       for (int dj = std::max(0, j - 1); dj <= std::min(ny_ - 1, j + 1); ++dj) {
         const std::uint16_t* near = &cells_[index(0, dj, dk)];
         for (int di = std::max(0, i - 1); di <= std::min(nx_ - 1, i + 1); ++di) support += near[di] & ~kMarked;
       }
-    return support >= needed;
+    return enough(support, r2);
   };
   auto markIfSupported = [&](int i, int j, int k, std::size_t at) {
     if (!supported(i, j, k, at)) {

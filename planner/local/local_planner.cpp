@@ -100,7 +100,7 @@ std::optional<Trajectory> LocalPlanner::optimise(const VehicleState& s, const st
 }
 
 void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const {
-  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
   const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
   out.stats.failed = true;
   if (path.size() >= 2) {
@@ -124,7 +124,7 @@ void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path
 }
 
 bool LocalPlanner::escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const {
-  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
   const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
   const Vec3 from = stop.endPosition();
   const std::optional<Vec3> to = escapePoint(grid_, from, joinGuide(from, guide)[1], cfg_.front_end);
@@ -133,11 +133,13 @@ bool LocalPlanner::escape(const VehicleState& s, const std::vector<Vec3>& guide,
       Trajectory::restToRest({from, *to}, stop.endTime(), cfg_.follower_speed_fraction * cfg_.v_max, cfg_.a_max);
   if (!out_of.ok()) return false;
   const Trajectory t = stop.then(out_of.value());
+  // Everything but the clearance, which may not fall below the start's (the certificate's own minimum); its
+  // minimum is read exactly up to the start's.
+  const double at_start = grid_.clearanceBound(s.p), at_from = grid_.clearanceBound(from);
+  cc.exact_clearance_m = std::max({cc.exact_clearance_m, at_start, at_from});
   const Certificate c = certify(t, grid_, cc, s.t);
-  // Everything but the clearance, which may not fall below the start's (the certificate's own minimum).
-  const double at_start = grid_.clearanceBound(s.p);
   if (!(c.inside_window && c.max_speed <= cc.v_max * (1.0 + 1e-9) && c.max_acc <= cc.a_max * (1.0 + 1e-9) &&
-        c.min_clearance_m >= std::min(at_start, grid_.clearanceBound(from)) - 1e-12))
+        c.min_clearance_m >= std::min(at_start, at_from) - 1e-12))
     return false;
   out.trajectory = t;
   out.certificate = c;

@@ -105,3 +105,33 @@ TEST(Certificate, checksOnlyFromTheGivenTime) {
   EXPECT_EQ(CertificateConfig({2.0, 2.0, 0.02}).validate().error().where, "certificate.sample_dt");
   EXPECT_EQ(CertificateConfig({0.0, 2.0, 0.01}).validate().error().where, "certificate.v_max");
 }
+
+// spec: LOCAL-4
+RC_GTEST_PROP(Certificate, boundedSamplesGiveTheVerdictOfReadingEverySample, ()) {
+  // Obstacle points scattered near a straight flight: some samples pass close, most do not.
+  const Vec3 end = genEnd();
+  std::vector<Vec3> pts;
+  const int n = *rc::gen::inRange(0, 6);
+  for (int i = 0; i < n; ++i) {
+    const double along = *rc::gen::inRange(0, 100) / 100.0, off = *rc::gen::inRange(5, 60) / 100.0;
+    const double up = *rc::gen::inRange(-30, 30) / 100.0;
+    pts.push_back(along * end + off * Vec3(-end.y(), end.x(), 0).normalized() + Vec3(0, 0, up));
+  }
+  const LocalGrid grid = gridWith(pts);
+  const Trajectory t = Trajectory::restToRest({Vec3::Zero(), end}, 0.0, 1.5, 2.0).value();
+  CertificateConfig every = kLimits, bounded = kLimits;
+  every.exact_clearance_m = 1e9;  // no bound reaches it: every sample is read
+  bounded.exact_clearance_m = *rc::gen::inRange(0, 50) / 100.0;
+  const Certificate all = certify(t, grid, every, 0.0), some = certify(t, grid, bounded, 0.0);
+  RC_ASSERT(all.reads == all.samples);
+  RC_ASSERT(some.samples == all.samples);
+  RC_ASSERT(some.ok == all.ok);
+  RC_ASSERT(some.min_clearance_m <= all.min_clearance_m);
+  const double exact = std::max(bounded.exact_clearance_m, grid.config().vehicle_radius);
+  if (all.min_clearance_m < exact)
+    RC_ASSERT(some.min_clearance_m == all.min_clearance_m);
+  else
+    RC_ASSERT(some.min_clearance_m >= exact);
+  // Far from every obstacle most samples are bounded, not read.
+  if (pts.empty()) RC_ASSERT(some.reads * 4 < some.samples);
+}
