@@ -347,7 +347,7 @@ bool TopoGraph::operator==(const TopoGraph& o) const {
 }
 
 TopoGraph::Shape TopoGraph::shape() const {
-  return {nodes_.size(), waypoints_, frontiers_, edges_, removed_, index_.size(), start_};
+  return {nodes_.size(), waypoints_, frontiers_, edges_, removed_, index_.size(), start_, revision_};
 }
 
 Error TopoGraph::refuse(const Shape& before, Error error) const {
@@ -355,7 +355,8 @@ Error TopoGraph::refuse(const Shape& before, Error error) const {
   return error;
 }
 
-void TopoGraph::afterMutation() const {
+void TopoGraph::afterMutation() {
+  ++revision_;
 #ifdef OMNITOPO_CHECKED
   checkInvariants();
 #endif

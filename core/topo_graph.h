@@ -4,6 +4,7 @@
 // Every operation either succeeds or returns an Error and leaves the graph exactly as it was (GRAPH-10).
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -128,8 +129,11 @@ class TopoGraph {
   std::size_t idCount() const { return nodes_.size(); }
   const GraphConfig& config() const { return cfg_; }
   const SectorGeometry& geometry() const { return geometry_; }
-  /// Bytes held by the graph (capacities of every container it owns).
+  /// Bytes held by the graph (capacities of every container it owns); O(nodes).
   std::size_t bytes() const;
+  /// Advances with every successful mutation, never with a refused one (GRAPH-10): bytes() and the structure
+  /// change only when it does.
+  std::uint64_t revision() const { return revision_; }
 
   /// GRAPH-1..GRAPH-8: checks every invariant through contracts; run after each mutation in checked builds.
   void checkInvariants() const;
@@ -145,11 +149,12 @@ class TopoGraph {
   void addEdge(NodeId a, NodeId b);
   void refreshEdgeCosts(Node& n);
   void grow(Node& waypoint, VisitReport& report);
-  void afterMutation() const;
+  void afterMutation();
   // GRAPH-10: the counts an error path must leave as they were.
   struct Shape {
     std::size_t ids, waypoints, frontiers, edges, removed, indexed;
     NodeId start;
+    std::uint64_t revision;
     bool operator==(const Shape&) const = default;
   };
   Shape shape() const;
@@ -162,6 +167,7 @@ class TopoGraph {
   SpatialHash index_;
   NodeId start_, last_waypoint_;
   std::size_t waypoints_ = 0, frontiers_ = 0, edges_ = 0, removed_ = 0;
+  std::uint64_t revision_ = 0;  // advanced by afterMutation
 };
 
 }  // namespace omnitopo

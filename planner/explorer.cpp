@@ -399,7 +399,11 @@ Result<Step> Explorer::step(const Frame& frame) {
   out.command.trajectory = trajectory_;
   out.command.finished = finished_;
   OMNITOPO_ENSURES("EXPL-1", !finished_ || graph_.frontierCount() == 0);
-  out.memory.graph = graph_.bytes() + blocked_edges_.bytes();
+  if (graph_.revision() != graph_bytes_revision_) {
+    graph_bytes_ = graph_.bytes();
+    graph_bytes_revision_ = graph_.revision();
+  }
+  out.memory.graph = graph_bytes_ + blocked_edges_.bytes();
   out.memory.local_grid = last_descriptor_bytes_ + trajectory_.bytes() + arrivals_.capacity() * sizeof(arrivals_[0]) +
                           (guide_.capacity() + local_guide_.capacity()) * sizeof(Vec3) + (local_ ? local_->bytes() : 0);
   out.timing.total_ms = (clock_() - t_begin) * 1e3;

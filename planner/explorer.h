@@ -130,6 +130,9 @@ class Explorer : public ExplorationPolicy {
   bool finished_ = false;
   ExplorerStats stats_;
   std::size_t last_descriptor_bytes_ = 0;
+  // graph_.bytes() walks every node: recomputed only when graph_.revision() moved (not every frame).
+  std::size_t graph_bytes_ = 0;
+  std::uint64_t graph_bytes_revision_ = ~std::uint64_t{0};
 };
 
 }  // namespace omnitopo::planner

@@ -58,7 +58,22 @@ struct Model {
 
 struct Sut {
   TopoGraph graph = TopoGraph::create(GraphConfig{}).value();
+  std::uint64_t revision = graph.revision();
+  std::size_t bytes = graph.bytes();
 };
+
+// GRAPH-10: every successful mutation advances revision() and a refused one leaves it; bytes() changes only with
+// it (the explorer recomputes its memory figure only then).
+void checkRevision(Sut& s, bool changed) {
+  if (changed) {
+    RC_ASSERT(s.graph.revision() > s.revision);
+  } else {
+    RC_ASSERT(s.graph.revision() == s.revision);
+    RC_ASSERT(s.graph.bytes() == s.bytes);
+  }
+  s.revision = s.graph.revision();
+  s.bytes = s.graph.bytes();
+}
 
 void compare(const Model& m, const TopoGraph& g) {
   g.checkInvariants();
@@ -89,6 +104,7 @@ struct AddStart : Cmd {
   }
   void run(const Model& m, Sut& s) const override {
     const auto r = s.graph.addStart(p, blindDescriptor(s.graph.config()));
+    checkRevision(s, r.ok());
     RC_ASSERT(r.ok());
     RC_ASSERT(r.value().waypoint == NodeId{0});
     Model next = m;
@@ -113,6 +129,7 @@ struct AddFrontier : Cmd {
   }
   void run(const Model& m, Sut& s) const override {
     const auto r = s.graph.addFrontier(p, NodeId{parent});
+    checkRevision(s, r.ok());
     RC_ASSERT(r.ok());
     RC_ASSERT(r.value() == NodeId{static_cast<std::uint32_t>(m.nodes.size())});
     Model next = m;
@@ -141,6 +158,7 @@ struct Connect : Cmd {
   void run(const Model& m, Sut& s) const override {
     const TopoGraph before = s.graph;
     const Status r = s.graph.connect(NodeId{a}, NodeId{b});
+    checkRevision(s, r.ok());
     RC_ASSERT(r.ok() == valid(m));
     if (!r.ok()) RC_ASSERT(s.graph == before);  // GRAPH-10
     Model next = m;
@@ -166,12 +184,14 @@ struct Remove : Cmd {
   void run(const Model& m, Sut& s) const override {
     const TopoGraph before = s.graph;
     const Status r = s.graph.removeFrontier(NodeId{id});
+    checkRevision(s, r.ok());
     RC_ASSERT(r.ok() == (m.nodes[id].type == NodeType::Frontier));
     if (!r.ok()) RC_ASSERT(s.graph == before);  // GRAPH-10: removing a waypoint is refused, nothing changes
     Model next = m;
     apply(next);
     compare(next, s.graph);
     if (r.ok()) RC_ASSERT(!s.graph.removeFrontier(NodeId{id}).ok());  // GRAPH-6: gone for good
+    checkRevision(s, false);
     RC_ASSERT(s.graph.removedPositions().size() == s.graph.removedCount());
   }
   void show(std::ostream& os) const override { os << "Remove(" << id << ")"; }
@@ -197,6 +217,7 @@ struct Visit : Cmd {
   void run(const Model& m, Sut& s) const override {
     const TopoGraph before = s.graph;
     const auto r = s.graph.visit(NodeId{id}, p, blindDescriptor(s.graph.config()));
+    checkRevision(s, r.ok());
     RC_ASSERT(r.ok() == (m.nodes[id].type == NodeType::Frontier));
     if (!r.ok()) RC_ASSERT(s.graph == before);  // GRAPH-10: visiting a waypoint is refused
     Model next = m;
@@ -226,6 +247,7 @@ struct BadInput : Cmd {
     }
     RC_ASSERT(failed);
     RC_ASSERT(s.graph == before);
+    checkRevision(s, false);
     compare(m, s.graph);
   }
   void show(std::ostream& os) const override { os << "BadInput(" << kind << ")"; }
