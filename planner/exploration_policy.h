@@ -29,9 +29,9 @@ struct MapMemory {
 
 /// What the vehicle should do from now on.
 struct Command {
-  Trajectory trajectory;  ///< to follow from the frame's time on
-  bool replanned = false; ///< the trajectory is new this iteration
-  bool finished = false;  ///< exploration is complete: no frontier left
+  Trajectory trajectory;   ///< to follow from the frame's time on
+  bool replanned = false;  ///< the trajectory is new this iteration
+  bool finished = false;   ///< exploration is complete: no frontier left
 };
 
 /// The result of one iteration.

@@ -48,7 +48,9 @@ std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const s
     const std::vector<double> d = distancesFrom(g, frontiers[i - 1], avoid);
     costs[i * n] = 0;  // open path: the return to the start is free
     for (std::size_t j = 1; j < n; ++j)
-      if (i != j) costs[i * n + j] = std::isfinite(d[frontiers[j - 1].value]) ? mm(d[frontiers[j - 1].value]) : atsp::kUnreachable;
+      if (i != j)
+        costs[i * n + j] =
+            std::isfinite(d[frontiers[j - 1].value]) ? mm(d[frontiers[j - 1].value]) : atsp::kUnreachable;
   }
   GlobalPlan plan;
   if (n == 2) {

@@ -14,7 +14,7 @@ namespace omnitopo::planner {
 
 /// How the next target is chosen.
 struct GlobalPlannerConfig {
-  bool nearest_neighbour_first = true;  ///< the paper's shortcut: a directly joined frontier wins at once
+  bool nearest_neighbour_first = true;    ///< the paper's shortcut: a directly joined frontier wins at once
   std::uint64_t atsp_node_limit = 1'000;  ///< branch-and-bound nodes before the tour is taken as it is
   std::uint64_t seed = 1;
   Status validate() const;
@@ -23,8 +23,8 @@ struct GlobalPlannerConfig {
 /// The chosen target and how to get there.
 struct GlobalPlan {
   NodeId target;
-  GraphPath path;              ///< node path from the current node to the target
-  std::vector<NodeId> tour;    ///< the ATSP order of frontiers (empty when the shortcut chose)
+  GraphPath path;            ///< node path from the current node to the target
+  std::vector<NodeId> tour;  ///< the ATSP order of frontiers (empty when the shortcut chose)
   bool used_atsp = false;
   bool proven_optimal = false;  ///< the ATSP tour is optimal (when used)
 };

@@ -1,5 +1,5 @@
-// bench_local: the local planner per call on realistic frames (DepthSensor on the built-in forest and tunnel and
-// on the shared darpa_tunnel, noise on), both backends. Prints figures; asserts nothing. Build it from the release flavour.
+// bench_local: the local planner per call on realistic frames (DepthSensor, noise on, on the built-in forest and
+// tunnel and on the shared darpa_tunnel), both backends. Prints figures; asserts nothing. Release flavour.
 //   BM_Plan/<world>/<backend>    one LocalPlanner::plan per problem, every call a new goal (no fast path): a
 //                                start in free space, a guide of two legs clear in the ground truth (like graph
 //                                edges), at rest or at 1 m/s along the first leg
@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "harness/sim/world_source.h"
 #include "harness/sim/coverage.h"
 #include "harness/sim/sensor.h"
+#include "harness/sim/world_source.h"
 #include "planner/local/local_planner.h"
 
 namespace {
@@ -62,10 +62,9 @@ const Scene& scene(const std::string& name) {
   if (it != scenes.end()) return it->second;
   // A name ending in .yaml is a world of the shared folder ($OMNITOPO_SHARED_DIR, else the configured one).
   const char* shared = std::getenv("OMNITOPO_SHARED_DIR");
-  const std::string source =
-      name.size() > 5 && name.substr(name.size() - 5) == ".yaml"
-          ? (shared ? std::string(shared) : std::string(OMNITOPO_SHARED_DIR)) + "/worlds/" + name
-          : name;
+  const std::string source = name.size() > 5 && name.substr(name.size() - 5) == ".yaml"
+                                 ? (shared ? std::string(shared) : std::string(OMNITOPO_SHARED_DIR)) + "/worlds/" + name
+                                 : name;
   sim::World world = sim::makeWorld(source, 1).value();
   sim::GroundTruth truth = sim::GroundTruth::build(world).value();
   Scene s{std::move(world), std::move(truth), {}};

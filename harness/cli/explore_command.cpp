@@ -28,7 +28,8 @@ struct ExploreOptions {
 }
 
 void runExplore(const ExploreOptions& o) {
-  auto cfg = o.config.empty() ? Result<explore::RunConfig>(explore::defaultRunConfig()) : explore::loadRunConfig(o.config);
+  auto cfg =
+      o.config.empty() ? Result<explore::RunConfig>(explore::defaultRunConfig()) : explore::loadRunConfig(o.config);
   if (!cfg.ok()) fail(cfg.error().describe());
   bench::MethodRun run;
   run.world.name_or_path = o.world;
@@ -44,18 +45,18 @@ void runExplore(const ExploreOptions& o) {
     if (!tty || t - last_print < 1.0) return;
     last_print = t;
     const int width = 30, filled = static_cast<int>(coverage * width);
-    std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  t = %6.1f s  ", filled, "##############################",
-                 width - filled, "", 100.0 * coverage, t);
+    std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  t = %6.1f s  ", filled, "##############################", width - filled,
+                 "", 100.0 * coverage, t);
   };
   auto report = bench::runMethod(run, progress);
   if (tty) std::fprintf(stderr, "\n");
   if (!report.ok()) fail(report.error().describe());
   const nlohmann::json& r = report.value();
-  std::printf("%s (%s): %s, coverage %.1f%%, sim time %.1f s, path %.1f m, collisions %zu, median %.3f ms/iteration -> %s\n",
-              r["world"].get<std::string>().c_str(), o.method.c_str(),
-              r["finished"].get<bool>() ? "finished" : "not finished", 100.0 * r["coverage"].get<double>(),
-              r["sim_time_s"].get<double>(), r["path_length_m"].get<double>(), r["collisions"].get<std::size_t>(),
-              r["timing_ms"]["total"]["median"].get<double>(), o.out.c_str());
+  std::printf(
+      "%s (%s): %s, coverage %.1f%%, sim time %.1f s, path %.1f m, collisions %zu, median %.3f ms/iteration -> %s\n",
+      r["world"].get<std::string>().c_str(), o.method.c_str(), r["finished"].get<bool>() ? "finished" : "not finished",
+      100.0 * r["coverage"].get<double>(), r["sim_time_s"].get<double>(), r["path_length_m"].get<double>(),
+      r["collisions"].get<std::size_t>(), r["timing_ms"]["total"]["median"].get<double>(), o.out.c_str());
 }
 
 }  // namespace
@@ -68,7 +69,8 @@ void registerExploreCommands(CLI::App& app) {
   ex->add_option("--method", opts->method, "topo (the topological explorer) or dense (the dense-grid baseline)")
       ->check(CLI::IsMember({"topo", "dense"}))
       ->capture_default_str();
-  ex->add_option("--seed", opts->seed, "seed of the sensor noise, the built-in world and the ATSP")->capture_default_str();
+  ex->add_option("--seed", opts->seed, "seed of the sensor noise, the built-in world and the ATSP")
+      ->capture_default_str();
   ex->add_option("--out", opts->out, "output directory: report.json, progress.csv, coverage.png, map.png")
       ->capture_default_str();
   ex->add_option("--config", opts->config, "a run config YAML (sections sim, sensor, vehicle, explorer, ...)");

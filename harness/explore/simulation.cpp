@@ -38,7 +38,8 @@ Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, 
     pose.translation() = vehicle.position();
     const Frame frame = sensor.capture(gt, pose, t, &tracker);
     auto step = policy.step(frame);
-    if (!step.ok()) return Error{step.error().message, "frame " + std::to_string(frame_index) + ": " + step.error().where};
+    if (!step.ok())
+      return Error{step.error().message, "frame " + std::to_string(frame_index) + ": " + step.error().where};
     ++rec.iterations;
     rec.timings.push_back(step.value().timing);
     rec.peak_memory.graph = std::max(rec.peak_memory.graph, step.value().memory.graph);

@@ -25,8 +25,8 @@ struct ProgressRow {
 
 /// What a run did, for the report.
 struct RunRecord {
-  bool finished = false;            ///< the policy declared completion
-  bool timed_out = false;           ///< max_sim_time_s reached first
+  bool finished = false;   ///< the policy declared completion
+  bool timed_out = false;  ///< max_sim_time_s reached first
   std::size_t collisions = 0;
   std::optional<Vec3> first_collision;
   double sim_time_s = 0.0;
@@ -37,11 +37,11 @@ struct RunRecord {
   std::size_t iterations = 0;
   std::vector<planner::IterationTiming> timings;  ///< one per iteration
   planner::MapMemory peak_memory;                 ///< largest over the run, per field
-  double max_speed = 0.0;           ///< of the flown motion, finite differences at physics_step_s, m/s
-  double max_acc = 0.0;             ///< same, m/s²
-  double min_clearance_m = 0.0;     ///< smallest ground-truth clearance of the vehicle centre, metres
+  double max_speed = 0.0;                         ///< of the flown motion, finite differences at physics_step_s, m/s
+  double max_acc = 0.0;                           ///< same, m/s²
+  double min_clearance_m = 0.0;                   ///< smallest ground-truth clearance of the vehicle centre, metres
   std::vector<ProgressRow> progress;
-  std::vector<Vec3> flown;          ///< vehicle positions, one per frame
+  std::vector<Vec3> flown;  ///< vehicle positions, one per frame
 };
 
 /// Per-iteration graph counts a progress row needs (waypoints, frontiers) from the policy, if it has them.

@@ -25,13 +25,13 @@ struct CertificateConfig {
 
 /// What the samples showed.
 struct Certificate {
-  double max_speed = 0.0;        ///< m/s over the samples
-  double max_acc = 0.0;          ///< m/s² over the samples
+  double max_speed = 0.0;  ///< m/s over the samples
+  double max_acc = 0.0;    ///< m/s² over the samples
   /// Least LocalGrid::clearanceBound over the samples (negative: left the window) when that is below
   /// CertificateConfig::exact_clearance_m; otherwise a lower bound on it of at least exact_clearance_m.
   double min_clearance_m = 0.0;
   std::size_t samples = 0;
-  std::size_t reads = 0;  ///< samples whose clearanceBound was read (the others were bounded by a nearby one)
+  std::size_t reads = 0;       ///< samples whose clearanceBound was read (the others were bounded by a nearby one)
   bool inside_window = false;  ///< every sample inside the grid's window
   bool ok = false;             ///< all limits met: max_speed ≤ v_max, max_acc ≤ a_max, min_clearance ≥ radius
 };

@@ -39,17 +39,19 @@ void expectRefused(const std::string& args, const std::string& needle) {
 // spec: SIM-1
 TEST(ExploreCli, badWorldFilesAreClearErrors) {
   expectRefused("explore --world " + writeFile("malformed.yaml", kRoom + "start: [1, 1\n"), "malformed.yaml:");
-  expectRefused("explore --world " + writeFile("unknown.yaml", kRoom + "start: [1, 1, 1]\ncolour: red\n"),
-                "colour");
+  expectRefused("explore --world " + writeFile("unknown.yaml", kRoom + "start: [1, 1, 1]\ncolour: red\n"), "colour");
   expectRefused("explore --world " + writeFile("nomap.yaml", kRoom + "start: [1, 1, 1]\nmap: {file: nothing.pcd}\n"),
                 "nothing.pcd");
   expectRefused("explore --world " + writeFile("outside.yaml", kRoom + "start: [9, 1, 1]\n"), "start");
-  expectRefused("explore --world " +
-                    writeFile("inside.yaml", kRoom + "start: [2, 2, 1]\nobstacles:\n  - box: {min: [1.5, 1.5, 0], max: [2.5, 2.5, 2]}\n"),
-                "start");
-  expectRefused("explore --world " +
-                    writeFile("inverted.yaml", "name: room\nbounds: {min: [6, 0, 0], max: [0, 4, 2]}\nstart: [1, 1, 1]\n"),
-                "bounds");
+  expectRefused(
+      "explore --world " +
+          writeFile("inside.yaml",
+                    kRoom + "start: [2, 2, 1]\nobstacles:\n  - box: {min: [1.5, 1.5, 0], max: [2.5, 2.5, 2]}\n"),
+      "start");
+  expectRefused(
+      "explore --world " +
+          writeFile("inverted.yaml", "name: room\nbounds: {min: [6, 0, 0], max: [0, 4, 2]}\nstart: [1, 1, 1]\n"),
+      "bounds");
   expectRefused("explore --world /nonexistent/world.yaml", "world.yaml");
   expectRefused("explore --world atlantis", "atlantis");
 }
@@ -65,9 +67,9 @@ TEST(ExploreCli, badConfigIsAClearErrorAndAGoodRunWritesItsFiles) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   std::ifstream in(out / "report.json");
   const auto report = nlohmann::json::parse(in);
-  for (const char* key : {"world", "method", "seed", "finished", "collisions", "sim_time_s", "path_length_m",
-                          "coverage", "explored_volume_m3", "iterations", "timing_ms", "memory_bytes", "graph",
-                          "trajectory"})
+  for (const char* key :
+       {"world", "method", "seed", "finished", "collisions", "sim_time_s", "path_length_m", "coverage",
+        "explored_volume_m3", "iterations", "timing_ms", "memory_bytes", "graph", "trajectory"})
     EXPECT_TRUE(report.contains(key)) << key;
   EXPECT_EQ(report["method"], "topo");
 }

@@ -37,8 +37,8 @@ RC_GTEST_PROP(GraphSearch, aStarCostEqualsDijkstraAndFollowsEdges, ()) {
   double sum = 0.0;
   for (std::size_t k = 1; k < path->nodes.size(); ++k) {
     const Node* n = g.find(path->nodes[k - 1]);
-    const auto e = std::find_if(n->adjacent.begin(), n->adjacent.end(),
-                                [&](const Edge& x) { return x.to == path->nodes[k]; });
+    const auto e =
+        std::find_if(n->adjacent.begin(), n->adjacent.end(), [&](const Edge& x) { return x.to == path->nodes[k]; });
     RC_ASSERT(e != n->adjacent.end());
     sum += e->cost;
   }

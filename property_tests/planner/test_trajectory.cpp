@@ -69,7 +69,8 @@ RC_GTEST_PROP(Trajectory, brakingIsContinuousAndStopsWithinItsDistance, ()) {
   RC_ASSERT(std::abs(b.endTime() - (cut + v / a_max)) < 1e-9);
   RC_ASSERT(std::abs((b.endPosition() - t.position(cut)).norm() - v * v / (2 * a_max)) < 1e-9);
   for (double s = cut; s <= b.endTime(); s += 0.005) RC_ASSERT(b.acceleration(s).norm() <= a_max * (1 + 1e-9));
-  const Trajectory next = Trajectory::restToRest({b.endPosition(), b.endPosition() + Vec3(1, 1, 0)}, b.endTime(), 2.0, a_max).value();
+  const Trajectory next =
+      Trajectory::restToRest({b.endPosition(), b.endPosition() + Vec3(1, 1, 0)}, b.endTime(), 2.0, a_max).value();
   const Trajectory joined = b.then(next);
   RC_ASSERT(std::abs(joined.endTime() - next.endTime()) < 1e-12);
 }
