@@ -8,42 +8,13 @@
 namespace omnitopo::bench {
 
 namespace {
-nlohmann::json timingJson(const std::vector<planner::IterationTiming>& t, double planner::IterationTiming::*field) {
-  std::vector<double> v;
-  v.reserve(t.size());
-  for (const auto& x : t) v.push_back(x.*field);
-  const explore::TimingSummary s = explore::summarise(std::move(v));
-  return {{"median", s.median}, {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}};
-}
-
 report::Point2 xy(const Vec3& p) { return {p.x(), p.y()}; }
 }  // namespace
 
 nlohmann::json denseReport(const std::string& world, std::uint64_t seed, const explore::RunRecord& rec,
                            const dense::DenseExplorer& explorer) {
   const dense::DenseStats& st = explorer.stats();
-  nlohmann::json j;
-  j["world"] = world;
-  j["method"] = explorer.name();
-  j["seed"] = seed;
-  j["finished"] = rec.finished;
-  j["timed_out"] = rec.timed_out;
-  j["collisions"] = rec.collisions;
-  if (rec.first_collision)
-    j["first_collision"] = {rec.first_collision->x(), rec.first_collision->y(), rec.first_collision->z()};
-  j["sim_time_s"] = rec.sim_time_s;
-  j["path_length_m"] = rec.path_length_m;
-  j["coverage"] = rec.coverage;
-  j["explored_volume_m3"] = rec.explored_volume_m3;
-  j["reachable_volume_m3"] = rec.reachable_volume_m3;
-  j["iterations"] = rec.iterations;
-  j["timing_ms"] = {{"map_update", timingJson(rec.timings, &planner::IterationTiming::map_update_ms)},
-                    {"global_path", timingJson(rec.timings, &planner::IterationTiming::global_path_ms)},
-                    {"local_traj", timingJson(rec.timings, &planner::IterationTiming::local_traj_ms)},
-                    {"total", timingJson(rec.timings, &planner::IterationTiming::total_ms)}};
-  j["memory_bytes"] = {{"graph", rec.peak_memory.graph},
-                       {"local_grid", rec.peak_memory.local_grid},
-                       {"total_map", rec.peak_memory.total()}};
+  nlohmann::json j = explore::runRecordReport(world, explorer.name(), seed, rec);
   const dense::OccupancyGrid& g = explorer.grid();
   j["graph"] = {{"grid_cells", g.cellCount()},
                 {"frontier_cells", explorer.frontiers().frontierCount()},
@@ -63,7 +34,6 @@ nlohmann::json denseReport(const std::string& world, std::uint64_t seed, const e
                 {"blocked_stops", st.blocked_stops},
                 {"no_start", st.no_start},
                 {"retreats", st.retreats}};
-  j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
   return j;
 }
 

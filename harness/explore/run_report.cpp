@@ -33,13 +33,11 @@ nlohmann::json timingJson(const std::vector<planner::IterationTiming>& t, double
 }
 }  // namespace
 
-nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const RunRecord& rec,
-                          const planner::Explorer& explorer) {
-  const TopoGraph& g = explorer.graph();
-  const planner::ExplorerStats& st = explorer.stats();
+nlohmann::json runRecordReport(const std::string& world, const std::string& method, std::uint64_t seed,
+                               const RunRecord& rec) {
   nlohmann::json j;
   j["world"] = world;
-  j["method"] = explorer.name();
+  j["method"] = method;
   j["seed"] = seed;
   j["finished"] = rec.finished;
   j["timed_out"] = rec.timed_out;
@@ -59,6 +57,15 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
   j["memory_bytes"] = {{"graph", rec.peak_memory.graph},
                        {"local_grid", rec.peak_memory.local_grid},
                        {"total_map", rec.peak_memory.total()}};
+  j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
+  return j;
+}
+
+nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const RunRecord& rec,
+                          const planner::Explorer& explorer) {
+  const TopoGraph& g = explorer.graph();
+  const planner::ExplorerStats& st = explorer.stats();
+  nlohmann::json j = runRecordReport(world, explorer.name(), seed, rec);
   j["graph"] = {{"waypoints", g.waypointCount()},
                 {"frontiers", g.frontierCount()},
                 {"edges", g.edgeCount()},
@@ -70,7 +77,6 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"atsp_calls", st.atsp_calls},
                 {"blocked_stops", st.blocked_stops},
                 {"blocked_edges", st.blocked_edges}};
-  j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
   const bool optimised = explorer.config().local_motion == planner::LocalMotion::Optimised;
   j["trajectory"]["local_motion"] = optimised ? "optimised" : "follower";
   if (optimised) {

@@ -19,6 +19,12 @@ struct TimingSummary {
 /// Median, mean, 95th percentile (nearest rank) and maximum; zeros for no samples.
 TimingSummary summarise(std::vector<double> values);
 
+/// The keys of report.json every method writes alike: world, method, seed, the run record's outcome (finished,
+/// collisions, sim time, path, coverage, volumes, iterations), timing_ms, memory_bytes and the simulator's
+/// trajectory figures (max_speed, max_acc, min_clearance_m).
+nlohmann::json runRecordReport(const std::string& world, const std::string& method, std::uint64_t seed,
+                               const RunRecord& rec);
+
 /// The report.json object of a topological run (keys as issue 4 lists them).
 nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const RunRecord& rec,
                           const planner::Explorer& explorer);
