@@ -6,6 +6,26 @@
 
 namespace omnitopo::planner {
 
+namespace {
+// Appends the parts (Arc or PolyPiece: t_start, duration) of `parts` before time t to `out`, the one running at
+// t cut there.
+template <typename Part>
+void keepUntil(const std::vector<Part>& parts, double t, std::vector<Part>& out) {
+  for (const Part& p : parts) {
+    if (p.t_start + p.duration <= t) {
+      out.push_back(p);
+      continue;
+    }
+    if (p.t_start < t) {
+      Part cut = p;
+      cut.duration = t - p.t_start;
+      out.push_back(cut);
+    }
+    break;
+  }
+}
+}  // namespace
+
 Trajectory Trajectory::hold(const Vec3& p, double t0) {
   Trajectory t;
   t.t0_ = t0;
@@ -79,30 +99,8 @@ Result<Trajectory> Trajectory::restToRest(const std::vector<Vec3>& points, doubl
 Trajectory Trajectory::brakeAt(double t, double a_max) const {
   OMNITOPO_EXPECTS("PLAN-3", std::isfinite(t) && a_max > 0.0);
   Trajectory out = hold(start_, t0_);
-  for (const Arc& a : arcs_) {
-    if (a.t_start + a.duration <= t) {
-      out.arcs_.push_back(a);
-      continue;
-    }
-    if (a.t_start < t) {
-      Arc cut = a;
-      cut.duration = t - a.t_start;
-      out.arcs_.push_back(cut);
-    }
-    break;
-  }
-  for (const PolyPiece& p : pieces_) {
-    if (p.t_start + p.duration <= t) {
-      out.pieces_.push_back(p);
-      continue;
-    }
-    if (p.t_start < t) {
-      PolyPiece cut = p;
-      cut.duration = t - p.t_start;
-      out.pieces_.push_back(cut);
-    }
-    break;
-  }
+  keepUntil(arcs_, t, out.arcs_);
+  keepUntil(pieces_, t, out.pieces_);
   const Vec3 v = velocity(t);
   const double speed = v.norm();
   if (speed > 0.0) {
