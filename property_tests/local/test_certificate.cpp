@@ -132,6 +132,13 @@ RC_GTEST_PROP(Certificate, boundedSamplesGiveTheVerdictOfReadingEverySample, ())
     RC_ASSERT(some.min_clearance_m == all.min_clearance_m);
   else
     RC_ASSERT(some.min_clearance_m >= exact);
-  // Far from every obstacle most samples are bounded, not read.
-  if (pts.empty()) RC_ASSERT(some.reads * 4 < some.samples);
+  // Far from every obstacle, at the radius's level, most samples are bounded, not read (the bound of a sample
+  // read there reaches 0.26 m further; a level near bound_range_m leaves next to nothing to skip).
+  if (pts.empty()) {
+    CertificateConfig at_radius = kLimits;
+    at_radius.exact_clearance_m = grid.config().vehicle_radius;
+    const Certificate free = certify(t, grid, at_radius, 0.0);
+    RC_ASSERT(free.ok);
+    RC_ASSERT(free.reads * 4 < free.samples);
+  }
 }
