@@ -60,11 +60,12 @@ const Scene& scene(const std::string& name) {
   static std::map<std::string, Scene> scenes;
   auto it = scenes.find(name);
   if (it != scenes.end()) return it->second;
-  // A name ending in .yaml is a world of the shared folder ($OMNITOPO_SHARED_DIR, else the configured one).
-  const char* shared = std::getenv("OMNITOPO_SHARED_DIR");
-  const std::string source = name.size() > 5 && name.substr(name.size() - 5) == ".yaml"
-                                 ? (shared ? std::string(shared) : std::string(OMNITOPO_SHARED_DIR)) + "/worlds/" + name
-                                 : name;
+  // A name ending in .yaml is a world of the shared folder: $OMNITOPO_SHARED_DIR when set and not empty, else
+  // the one this build was configured with (as `omnitopo bench` takes it).
+  const char* env = std::getenv("OMNITOPO_SHARED_DIR");
+  const std::string shared = env && *env ? env : OMNITOPO_SHARED_DIR;
+  const std::string source =
+      name.size() > 5 && name.substr(name.size() - 5) == ".yaml" ? shared + "/worlds/" + name : name;
   sim::World world = sim::makeWorld(source, 1).value();
   sim::GroundTruth truth = sim::GroundTruth::build(world).value();
   Scene s{std::move(world), std::move(truth), {}};

@@ -99,8 +99,10 @@ std::optional<Trajectory> LocalPlanner::optimise(const VehicleState& s, const st
   return end_at_rest ? traj.value() : traj.value().brakeAt(traj.value().endTime(), cfg_.a_max);
 }
 
+CertificateConfig LocalPlanner::certificateConfig() const { return {cfg_.v_max, cfg_.a_max, cfg_.sample_dt}; }
+
 void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const {
-  CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  const CertificateConfig cc = certificateConfig();
   const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
   out.stats.failed = true;
   if (path.size() >= 2) {
@@ -124,7 +126,7 @@ void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path
 }
 
 bool LocalPlanner::escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const {
-  CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  CertificateConfig cc = certificateConfig();
   const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
   const Vec3 from = stop.endPosition();
   const std::optional<Vec3> to = escapePoint(grid_, from, joinGuide(from, guide)[1], cfg_.front_end);
@@ -161,7 +163,7 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
   if (Status s = grid_.build(frame, bounds_W); !s) return s.error();
   const double t_grid = clock_();
   out.stats.grid_ms = (t_grid - t_begin) * 1e3;
-  const CertificateConfig cc{cfg_.v_max, cfg_.a_max, cfg_.sample_dt};
+  const CertificateConfig cc = certificateConfig();
   auto finish = [&](LocalPlan& plan) {
     const Certificate& c = plan.certificate;
     OMNITOPO_ENSURES("LOCAL-6", (plan.trajectory.position(state.t) - state.p).norm() < 1e-6 &&

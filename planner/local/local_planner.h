@@ -136,6 +136,8 @@ class LocalPlanner {
   // One optimisation of the front-end path; nullopt when the backend could not run.
   std::optional<Trajectory> optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
                                      double time_scale, LocalPlanStats& stats);
+  // The certificate's limits: this planner's v_max, a_max and sample_dt.
+  CertificateConfig certificateConfig() const;
   void fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const;
   // The Escape fallback into out; false when there is no escape point or the motion to it is not acceptable.
   bool escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const;
