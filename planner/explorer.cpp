@@ -31,6 +31,8 @@ Status ExplorerConfig::validate() const {
     return Error{"must be finite and ≥ 0", "explorer.blocked_lookahead"};
   if (!(std::isfinite(blocked_half_width) && blocked_half_width >= 0.0))
     return Error{"must be finite and ≥ 0", "explorer.blocked_half_width"};
+  if (!(std::isfinite(blocked_visit_margin) && blocked_visit_margin >= 0.0))
+    return Error{"must be finite and ≥ 0", "explorer.blocked_visit_margin"};
   if (!positive(blocked_height)) return Error{"must be finite and positive", "explorer.blocked_height"};
   if (max_attempts < 1) return Error{"must be at least 1", "explorer.max_attempts"};
   if (!(std::isfinite(attempt_grace_s) && attempt_grace_s >= 0.0))
@@ -149,15 +151,24 @@ NodeId Explorer::lastPassedWaypoint(double t) const {
   return passed;
 }
 
-bool Explorer::blockedAhead(const Frame& frame, const Vec3& position, double t) const {
+Descriptor Explorer::bandDescriptor(const Frame& frame) const {
+  // The vehicle's own height band, not the graph's: what passes over or under the body is no block.
+  DescriptorConfig band = cfg_.graph.descriptor;
+  band.height = cfg_.blocked_height;
+  auto described = makeDescriptor(frame.points_B, frame.T_W_B.linear(), band);
+  OMNITOPO_ENSURES("EXPL-3", described.ok());
+  return std::move(described).value().descriptor;
+}
+
+std::optional<double> Explorer::blockedAhead(const Descriptor& band, const Vec3& position, double t) const {
   const Vec3 v = trajectory_.velocity(t);
   // While braking from the previous plan the vehicle is stopping anyway: only the new plan's pieces count.
-  if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6 || t < plan_start_) return false;
+  if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6 || t < plan_start_) return std::nullopt;
   // The rest of the straight piece being flown, up to the look-ahead.
   const Arc* arc = nullptr;
   for (const Arc& a : trajectory_.arcs())
     if (a.t_start <= t && t <= a.t_start + a.duration) arc = &a;
-  if (!arc) return false;
+  if (!arc) return std::nullopt;
   Vec3 piece_end = arc->end();
   for (const Arc& a : trajectory_.arcs())
     if (a.t_start >= arc->t_start && a.direction == arc->direction)
@@ -165,19 +176,23 @@ bool Explorer::blockedAhead(const Frame& frame, const Vec3& position, double t) 
     else if (a.t_start > arc->t_start)
       break;
   const double ahead = std::min(cfg_.blocked_lookahead, (piece_end - position).norm());
-  if (ahead <= 1e-6) return false;
-  // Judged in the vehicle's own height band, not the graph's: what passes over or under the body is no block.
-  DescriptorConfig band = cfg_.graph.descriptor;
-  band.height = cfg_.blocked_height;
-  const auto described = makeDescriptor(frame.points_B, frame.T_W_B.linear(), band);
-  OMNITOPO_ENSURES("EXPL-3", described.ok());
-  const Descriptor& D = described.value().descriptor;
+  if (ahead <= 1e-6) return std::nullopt;
   VisibilityConfig corridor = cfg_.graph.visibility;
   corridor.rule = SightRule::Corridor;
   corridor.corridor_half_width = cfg_.blocked_half_width;
-  const Vec3 goal = position + ahead * v.normalized();
-  return sightLine(D, graph_.geometry(), position, goal, cfg_.graph.descriptor.height, corridor) ==
-         Sight::BlockedByObstacle;
+  const Vec3 dir = v.normalized();
+  const auto blockedTo = [&](double range) {
+    return sightLine(band, graph_.geometry(), position, position + range * dir, cfg_.graph.descriptor.height,
+                     corridor) == Sight::BlockedByObstacle;
+  };
+  if (!blockedTo(ahead)) return std::nullopt;
+  // Blocked is monotone in range (a longer corridor contains the shorter one): bisect to 1 cm.
+  double lo = 0.0, hi = ahead;
+  while (hi - lo > 0.01) {
+    const double m = 0.5 * (lo + hi);
+    (blockedTo(m) ? hi : lo) = m;
+  }
+  return lo;
 }
 
 void Explorer::avoidLegAt(double t) {
@@ -214,6 +229,7 @@ void Explorer::dropTarget() {
   invalid_streak_ = 0;
   blocked_streak_ = 0;
   visit_waits_ = 0;
+  visit_at_rest_ = false;
 }
 
 void Explorer::failAttempt(NodeId target) {
@@ -325,6 +341,7 @@ Result<Step> Explorer::step(const Frame& frame) {
 
   Step out;
   bool need_plan = false;
+  std::optional<Descriptor> band;  // the body-band descriptor, made once when a check needs it
   if (!graph_.start().valid()) {
     auto r = graph_.addStart(position, D);
     if (!r.ok()) return r.error();
@@ -335,7 +352,7 @@ Result<Step> Explorer::step(const Frame& frame) {
     OMNITOPO_EXPECTS("EXPL-2", goal != nullptr && goal->type == NodeType::Frontier);
     const double dist = (goal->position_W - position).head<2>().norm();
     const bool at_rest = t >= trajectory_.endTime() || trajectory_.velocity(t).norm() < 1e-9;
-    if (dist <= cfg_.reach_radius && at_rest) {
+    if ((dist <= cfg_.reach_radius || visit_at_rest_) && at_rest) {
       const float near = *std::min_element(D.ranges().begin(), D.ranges().end());
       const bool clean = near >= cfg_.graph.visibility.corridor_half_width;
       if (!clean && visit_waits_ < cfg_.visit_wait_frames) {
@@ -343,6 +360,7 @@ Result<Step> Explorer::step(const Frame& frame) {
         ++stats_.visit_waits;
       } else {
         OMNITOPO_EXPECTS("EXPL-4", clean || visit_waits_ >= cfg_.visit_wait_frames);
+        OMNITOPO_EXPECTS("EXPL-4", dist <= cfg_.reach_radius || visit_at_rest_);
         auto r = graph_.visit(target_, position, D);
         if (!r.ok()) return r.error();
         ++stats_.visits;
@@ -355,7 +373,8 @@ Result<Step> Explorer::step(const Frame& frame) {
       if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
       if (local_) guide_next_ = passNodes(guide_, position, guide_next_);
       if (onFinalLeg(t) && dist < cfg_.correction_range) {
-        auto check = graph_.checkTarget(target_, position, D);
+        if (!band) band = bandDescriptor(frame);
+        auto check = graph_.checkTarget(target_, position, *band);
         OMNITOPO_ENSURES("EXPL-2", check.ok());
         invalid_streak_ = check.value() == TargetCheck::Invalid ? invalid_streak_ + 1 : 0;
         if (invalid_streak_ >= cfg_.correction_confirmations) {
@@ -374,15 +393,34 @@ Result<Step> Explorer::step(const Frame& frame) {
           progress_best_ = remaining;
           progress_time_ = t;
         }
-        blocked_streak_ = !local_ && blockedAhead(frame, position, t) ? blocked_streak_ + 1 : 0;
+        std::optional<double> clear_ahead;
+        if (!local_ && !visit_at_rest_ && cfg_.blocked_confirmations > 0) {
+          if (!band) band = bandDescriptor(frame);
+          clear_ahead = blockedAhead(*band, position, t);
+        }
+        blocked_streak_ = clear_ahead ? blocked_streak_ + 1 : 0;
         if (t - progress_time_ > cfg_.progress_timeout_s) {
           failAttempt(target_);
           need_plan = true;
         } else if (cfg_.blocked_confirmations > 0 && blocked_streak_ >= cfg_.blocked_confirmations) {
           ++stats_.blocked_stops;
-          avoidLegAt(t);
-          failAttempt(target_);
-          need_plan = true;
+          const double short_of_target = (goal->position_W - position).norm() - *clear_ahead;
+          if (onFinalLeg(t) && short_of_target <= cfg_.blocked_visit_margin) {
+            // The block stands at the target (a corner its own leg grazes): a view from just short of it is what
+            // the frontier asks for, and blocking the leg could cut off the frontier's only edge for good.
+            ++stats_.blocked_visits;
+            visit_at_rest_ = true;
+            blocked_streak_ = 0;
+            const Vec3 p0 = trajectory_.position(t), v0 = trajectory_.velocity(t);
+            trajectory_ = trajectory_.brakeAt(t, cfg_.a_max);
+            out.command.replanned = true;
+            OMNITOPO_ENSURES(
+                "EXPL-4", (trajectory_.position(t) - p0).norm() < 1e-9 && (trajectory_.velocity(t) - v0).norm() < 1e-9);
+          } else {
+            avoidLegAt(t);
+            failAttempt(target_);
+            need_plan = true;
+          }
         } else if (at_rest && t > trajectory_.endTime() + cfg_.attempt_grace_s) {
           failAttempt(target_);
           need_plan = true;

@@ -37,9 +37,14 @@ struct ExplorerConfig {
   double blocked_half_width = 0.15;  ///< corridor for that check, metres (the vehicle's radius)
   double blocked_height = 0.4;       ///< height band of that check, metres (the body's 0.3 m and a margin)
   int blocked_confirmations = 2;     ///< consecutive blocked frames before the vehicle stops and re-plans
-  int max_attempts = 3;              ///< a target not reached after this many attempts is removed
-  double attempt_grace_s = 3.0;      ///< an attempt fails when the trajectory ended this long ago, seconds
-  double progress_timeout_s = 6.0;   ///< or when the vehicle came no nearer to its target for this long, seconds
+  /// On the final leg, a block no further than this short of the target (metres along the leg; the target sits
+  /// at a corner the leg grazes) is no failed attempt: the vehicle brakes and visits where it comes to rest.
+  /// 0 (the default) keeps every block a failed attempt: 0.5 m saved 4 % of tunnel seed 2's time, but left the
+  /// vehicle at rest beside a wall on darpa_tunnel seed 3, whose legs from there were all judged blocked.
+  double blocked_visit_margin = 0.0;
+  int max_attempts = 3;             ///< a target not reached after this many attempts is removed
+  double attempt_grace_s = 3.0;     ///< an attempt fails when the trajectory ended this long ago, seconds
+  double progress_timeout_s = 6.0;  ///< or when the vehicle came no nearer to its target for this long, seconds
   /// At its target, at rest, the vehicle does not visit from a frame with a return nearer than the sight
   /// corridor's half-width (an outlier pair there blocks every sight line of the visit); it waits up to this many
   /// frames for one without (0: visit at once).
@@ -63,6 +68,7 @@ struct ExplorerStats {
   std::size_t unreachable_removed = 0;
   std::size_t blocked_stops = 0;
   std::size_t blocked_edges = 0;
+  std::size_t blocked_visits = 0;      ///< blocks at the target: visited where the vehicle came to rest
   std::size_t local_plans = 0;         ///< local planner calls (optimised motion)
   std::size_t local_replans = 0;       ///< of which optimised anew (not the kept plan)
   std::size_t optimiser_failures = 0;  ///< calls where no optimised trajectory passed the certificate
@@ -101,7 +107,10 @@ class Explorer : public ExplorationPolicy {
   // p_W moved into the part of the flight bounds the local planner's window can use (optimised motion).
   Vec3 reachableByLocal(const Vec3& p_W) const;
   bool onFinalLeg(double t) const;
-  bool blockedAhead(const Frame& frame, const Vec3& position, double t) const;
+  /// This frame's descriptor in the body's height band blocked_height (the blocked check and node correction).
+  Descriptor bandDescriptor(const Frame& frame) const;
+  /// When the way ahead is blocked: how far along it the body's corridor stays clear (metres); else nullopt.
+  std::optional<double> blockedAhead(const Descriptor& band, const Vec3& position, double t) const;
   void failAttempt(NodeId target);
   void avoidLegAt(double t);
   void dropTarget();
@@ -124,7 +133,8 @@ class Explorer : public ExplorationPolicy {
   NodeId plan_origin_;     // the node the current plan starts on (invalid: between nodes)
   int invalid_streak_ = 0;
   int blocked_streak_ = 0;
-  int visit_waits_ = 0;  // frames waited at the current target
+  int visit_waits_ = 0;         // frames waited at the current target
+  bool visit_at_rest_ = false;  // blocked at the target: visit wherever the vehicle comes to rest
   double last_stamp_ = -1e300;
   double plan_start_ = -1e300;  // when the current plan's own pieces start (after braking)
   bool finished_ = false;

@@ -167,6 +167,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("blocked_half_width", ex.blocked_half_width)
              .field("blocked_height", ex.blocked_height)
              .field("blocked_confirmations", ex.blocked_confirmations)
+             .field("blocked_visit_margin", ex.blocked_visit_margin)
              .field("max_attempts", ex.max_attempts)
              .field("attempt_grace_s", ex.attempt_grace_s)
              .field("progress_timeout_s", ex.progress_timeout_s)

@@ -65,6 +65,48 @@ TEST(Explorer, anEdgeFoundBlockedInFlightIsNotPlannedAgain) {
   EXPECT_EQ(ex.graph().waypointCount(), 1u);
 }
 
+// spec: EXPL-3
+TEST(Explorer, aWayBlockedAtTheTargetIsAVisitWhereTheVehicleStops) {
+  // The post stands 0.25 m short of the first target, 0.12 m beside its leg (inside the body's 0.15 m corridor):
+  // the target sits at a corner its own leg grazes. The vehicle brakes and visits where it comes to rest, short
+  // of the target; the leg is not blocked and no attempt is spent. With no margin the same post blocks the leg.
+  for (const double margin : {0.5, 0.0}) {
+    ExplorerConfig cfg;
+    cfg.local_motion = LocalMotion::Follower;
+    cfg.correction_range = 0.0;
+    cfg.blocked_visit_margin = margin;
+    Explorer ex = Explorer::create(cfg, noClock).value();
+    std::optional<Vec3> post;
+    Vec3 position = Vec3::Zero(), target_W = Vec3::Zero();
+    NodeId target;
+    for (int k = 0; k < 400 && ex.stats().visits == 0 && ex.stats().blocked_edges == 0; ++k) {
+      const double t = 0.1 * k;
+      if (k > 0) position = ex.trajectory().position(t);
+      ASSERT_TRUE(ex.step(frameAt(t, position, post)).ok());
+      if (!post && ex.target().valid()) {
+        target = ex.target();
+        target_W = ex.graph().find(target)->position_W;
+        const Vec3 along = (target_W - position).normalized();
+        post = target_W - 0.25 * along + 0.12 * Vec3(-along.y(), along.x(), 0.0);
+      }
+    }
+    ASSERT_TRUE(target.valid());
+    if (margin > 0.0) {
+      EXPECT_EQ(ex.stats().blocked_visits, 1u);
+      EXPECT_EQ(ex.stats().blocked_edges, 0u);
+      ASSERT_EQ(ex.stats().visits, 1u);
+      const Node* visited = ex.graph().find(target);
+      ASSERT_NE(visited, nullptr);
+      EXPECT_EQ(visited->type, NodeType::Waypoint);
+      EXPECT_GT((visited->position_W - target_W).head<2>().norm(), cfg.reach_radius);
+    } else {
+      EXPECT_EQ(ex.stats().blocked_visits, 0u);
+      EXPECT_EQ(ex.stats().blocked_edges, 1u);
+      EXPECT_EQ(ex.stats().visits, 0u);
+    }
+  }
+}
+
 // spec: EXPL-6
 TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
   // The frontier furthest north lies 0.1 m inside the flight bounds' north face, nearer to it than the local
