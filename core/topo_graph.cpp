@@ -18,6 +18,7 @@ GraphConfig GraphConfig::paperLiteral() {
   c.frontier = FrontierConfig::paperLiteral();
   c.visibility.rule = SightRule::Window;
   c.min_node_spacing = 0.0;
+  c.min_frontier_spacing = 0.0;
   return c;
 }
 
@@ -27,6 +28,9 @@ Status GraphConfig::validate() const {
   if (Status s = visibility.validate(); !s) return s;
   if (!std::isfinite(min_node_spacing) || min_node_spacing < 0.0 || min_node_spacing > descriptor.d_max)
     return Error{"must be in [0, d_max] metres, got " + std::to_string(min_node_spacing), "graph.min_node_spacing"};
+  if (!std::isfinite(min_frontier_spacing) || min_frontier_spacing < 0.0 || min_frontier_spacing > descriptor.d_max)
+    return Error{"must be in [0, d_max] metres, got " + std::to_string(min_frontier_spacing),
+                 "graph.min_frontier_spacing"};
   if (!std::isfinite(redundancy_range) || redundancy_range < 0.0 || redundancy_range > descriptor.d_max)
     return Error{"must be in [0, d_max] metres (0: d_max), got " + std::to_string(redundancy_range),
                  "graph.redundancy_range"};
@@ -168,11 +172,18 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   return false;
 }
 
+double TopoGraph::spacingOf(const Node& n) const {
+  return n.type == NodeType::Frontier ? std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing)
+                                      : cfg_.min_node_spacing;
+}
+
 bool TopoGraph::crowdedFrom(NodeId w, const Vec3& p) const {
-  if (cfg_.min_node_spacing <= 0.0) return false;
+  const double reach = std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing);
+  if (reach <= 0.0) return false;
   const Node& wn = nodes_[w.value];
   const VisibilityConfig thin = cfg_.visibility.thin();
-  for (NodeId o : index_.within(p, cfg_.min_node_spacing, [&](NodeId i) { return nodes_[i.value].position_W; })) {
+  for (NodeId o : index_.within(p, reach, [&](NodeId i) { return nodes_[i.value].position_W; })) {
+    if (distance(nodes_[o.value].position_W, p) > spacingOf(nodes_[o.value])) continue;
     if (sightLine(wn.descriptor, geometry_, wn.position_W, nodes_[o.value].position_W, cfg_.descriptor.height, thin) !=
         Sight::BlockedByObstacle)
       return true;
@@ -225,11 +236,14 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
 #ifdef OMNITOPO_CHECKED
   for (NodeId f : report.added) {
     OMNITOPO_ENSURES("GRAPH-11", !observedByWaypoints(nodes_[f.value].position_W, wid));
-    for (NodeId o : index_.within(nodes_[f.value].position_W, cfg_.min_node_spacing, positionOf))
-      OMNITOPO_ENSURES("GRAPH-11", o.value >= f.value ||
-                                       (o != wid && sightLine(nodes_[wid.value].descriptor, geometry_, origin,
-                                                              nodes_[o.value].position_W, cfg_.descriptor.height,
-                                                              cfg_.visibility.thin()) == Sight::BlockedByObstacle));
+    const double reach = std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing);
+    for (NodeId o : index_.within(nodes_[f.value].position_W, reach, positionOf))
+      OMNITOPO_ENSURES(
+          "GRAPH-11",
+          o.value >= f.value ||
+              distance(nodes_[o.value].position_W, nodes_[f.value].position_W) > spacingOf(nodes_[o.value]) ||
+              (o != wid && sightLine(nodes_[wid.value].descriptor, geometry_, origin, nodes_[o.value].position_W,
+                                     cfg_.descriptor.height, cfg_.visibility.thin()) == Sight::BlockedByObstacle));
     OMNITOPO_ENSURES("GRAPH-11", !cfg_.bounds || cfg_.bounds->contains(nodes_[f.value].position_W));
   }
   for (NodeId other : report.connected) {

@@ -52,6 +52,10 @@ struct GraphConfig {
   FrontierConfig frontier;
   VisibilityConfig visibility;
   double min_node_spacing = 1.0;  ///< a candidate nearer than this to any node is dropped, metres
+  /// A candidate nearer than this to a FRONTIER is dropped too (metres; below min_node_spacing it changes
+  /// nothing): that frontier's own visit will look there. A waypoint's look is already taken, and the redundancy
+  /// filter judges what it saw. Tunnel seeds 1-3: 0.74x the exploration time of 1 m.
+  double min_frontier_spacing = 2.0;
   /// The redundancy filter asks waypoints within this distance (metres, ≤ d_max; 0 means d_max, the paper's).
   /// Nearer waypoints see more reliably, and a room glimpsed through a door from afar keeps its frontier.
   double redundancy_range = 0.0;
@@ -101,9 +105,12 @@ class TopoGraph {
   Result<TargetCheck> checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const;
   /// True when a waypoint other than except sees p within d_max with a clear line (the redundancy filter).
   bool observedByWaypoints(const Vec3& p, NodeId except) const;
-  /// True when a live node lies within min_node_spacing of p and waypoint w's own descriptor does not show it
-  /// behind an obstacle (thin sight line from w BlockedByObstacle): the spacing filter of a visit (GRAPH-11).
+  /// True when a live node lies within its spacing of p (spacingOf) and waypoint w's own descriptor does not show
+  /// it behind an obstacle (thin sight line from w BlockedByObstacle): the spacing filter of a visit (GRAPH-11).
   bool crowdedFrom(NodeId w, const Vec3& p) const;
+  /// How near a candidate may come to node n: min_node_spacing, or for a FRONTIER the larger of it and
+  /// min_frontier_spacing (GRAPH-11).
+  double spacingOf(const Node& n) const;
 
   /// The node with this id, or nullptr if it never existed or was removed.
   const Node* find(NodeId id) const;

@@ -13,6 +13,7 @@ ExplorerConfig ExplorerConfig::paperLiteral() {
   c.graph = GraphConfig::paperLiteral();
   c.correction_confirmations = 1;
   c.blocked_confirmations = 0;
+  c.visit_clearance = 0.0;
   return c;
 }
 
@@ -39,6 +40,8 @@ Status ExplorerConfig::validate() const {
     return Error{"must be finite and ≥ 0", "explorer.attempt_grace_s"};
   if (!positive(progress_timeout_s)) return Error{"must be finite and positive", "explorer.progress_timeout_s"};
   if (visit_wait_frames < 0) return Error{"must be ≥ 0", "explorer.visit_wait_frames"};
+  if (!(std::isfinite(visit_clearance) && visit_clearance >= 0.0 && visit_clearance < graph.descriptor.d_max))
+    return Error{"must be finite, ≥ 0 and below d_max", "explorer.visit_clearance"};
   if (local_motion == LocalMotion::Optimised) return local.validate();
   return Ok{};
 }
@@ -230,6 +233,52 @@ void Explorer::dropTarget() {
   blocked_streak_ = 0;
   visit_waits_ = 0;
   visit_at_rest_ = false;
+  visit_point_.reset();
+}
+
+std::optional<Vec3> Explorer::clearerVisitPoint(const Descriptor& D, const Vec3& position) const {
+  const double c = cfg_.visit_clearance;
+  Eigen::Vector2d push = Eigen::Vector2d::Zero();
+  double nearest = c;
+  for (int j = 0; j < D.size(); ++j) {
+    if (D[j] >= c) continue;
+    const double a = (j + 0.5) * D.sectorWidthRad();
+    push -= (c - D[j]) * Eigen::Vector2d(std::cos(a), std::sin(a));
+    nearest = std::min(nearest, static_cast<double>(D[j]));
+  }
+  // Returns on opposite sides (a narrow passage) cancel: no way to more clearance, visit where it stands.
+  if (push.norm() < 1e-3) return std::nullopt;
+  const Eigen::Vector2d step = (c - nearest) * push.normalized();
+  Vec3 p(position.x() + step.x(), position.y() + step.y(), position.z());
+  if (local_) p = reachableByLocal(p);
+  if (cfg_.graph.bounds && !cfg_.graph.bounds->contains(p)) return std::nullopt;
+  return p;
+}
+
+void Explorer::flyTo(const Frame& frame, const Vec3& p, double t, Step& out) {
+  OMNITOPO_EXPECTS("EXPL-4", trajectory_.velocity(t).norm() < 1e-9);
+  const Vec3 position = frame.T_W_B.translation();
+  arrivals_.clear();
+  out.command.replanned = true;
+  if (local_) {
+    guide_.assign(1, p);
+    guide_next_ = 0;
+    progress_best_ = remainingFrom(guide_, position, guide_next_);
+    progress_time_ = t;
+    planLocal(frame, t, out);
+    return;
+  }
+  const double t0 = clock_();
+  auto leg = Trajectory::restToRest({position, p}, t, cfg_.v_max, cfg_.a_max);
+  OMNITOPO_ENSURES("EXPL-4", leg.ok());
+  trajectory_ = std::move(leg).value();
+  plan_start_ = t;
+  plan_origin_ = NodeId{};
+  arrivals_.push_back({trajectory_.endTime(), target_});
+  guide_ = {position, p};
+  progress_best_ = remainingAlong(guide_, position).first;
+  progress_time_ = t;
+  out.timing.local_traj_ms += (clock_() - t0) * 1e3;
 }
 
 void Explorer::failAttempt(NodeId target) {
@@ -350,14 +399,23 @@ Result<Step> Explorer::step(const Frame& frame) {
   } else if (target_.valid()) {
     const Node* goal = graph_.find(target_);
     OMNITOPO_EXPECTS("EXPL-2", goal != nullptr && goal->type == NodeType::Frontier);
-    const double dist = (goal->position_W - position).head<2>().norm();
+    const double dist = (visit_point_.value_or(goal->position_W) - position).head<2>().norm();
     const bool at_rest = t >= trajectory_.endTime() || trajectory_.velocity(t).norm() < 1e-9;
     if ((dist <= cfg_.reach_radius || visit_at_rest_) && at_rest) {
       const float near = *std::min_element(D.ranges().begin(), D.ranges().end());
       const bool clean = near >= cfg_.graph.visibility.corridor_half_width;
+      std::optional<Vec3> clearer;
+      if ((clean || visit_waits_ >= cfg_.visit_wait_frames) && !visit_point_ && near < cfg_.visit_clearance)
+        clearer = clearerVisitPoint(D, position);
       if (!clean && visit_waits_ < cfg_.visit_wait_frames) {
         ++visit_waits_;
         ++stats_.visit_waits;
+      } else if (clearer) {
+        // Once per target: the step's end is where it is visited, whatever that frame shows.
+        visit_point_ = clearer;
+        visit_at_rest_ = false;
+        ++stats_.visit_steps;
+        flyTo(frame, *clearer, t, out);
       } else {
         OMNITOPO_EXPECTS("EXPL-4", clean || visit_waits_ >= cfg_.visit_wait_frames);
         OMNITOPO_EXPECTS("EXPL-4", dist <= cfg_.reach_radius || visit_at_rest_);

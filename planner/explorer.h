@@ -38,10 +38,9 @@ struct ExplorerConfig {
   double blocked_height = 0.4;       ///< height band of that check, metres (the body's 0.3 m and a margin)
   int blocked_confirmations = 2;     ///< consecutive blocked frames before the vehicle stops and re-plans
   /// On the final leg, a block no further than this short of the target (metres along the leg; the target sits
-  /// at a corner the leg grazes) is no failed attempt: the vehicle brakes and visits where it comes to rest.
-  /// 0 (the default) keeps every block a failed attempt: 0.5 m saved 4 % of tunnel seed 2's time, but left the
-  /// vehicle at rest beside a wall on darpa_tunnel seed 3, whose legs from there were all judged blocked.
-  double blocked_visit_margin = 0.0;
+  /// at a corner the leg grazes) is no failed attempt: the vehicle brakes and visits where it comes to rest
+  /// (0: every block is a failed attempt). Blocking the leg cut off a frontier's only edge for good.
+  double blocked_visit_margin = 0.5;
   int max_attempts = 3;             ///< a target not reached after this many attempts is removed
   double attempt_grace_s = 3.0;     ///< an attempt fails when the trajectory ended this long ago, seconds
   double progress_timeout_s = 6.0;  ///< or when the vehicle came no nearer to its target for this long, seconds
@@ -49,6 +48,10 @@ struct ExplorerConfig {
   /// corridor's half-width (an outlier pair there blocks every sight line of the visit); it waits up to this many
   /// frames for one without (0: visit at once).
   int visit_wait_frames = 3;
+  /// At its target, at rest, a frame with returns nearer than this (metres) moves the visit once: the vehicle
+  /// steps away from them by the shortfall of the nearest and visits there (0: never). A waypoint beside a wall
+  /// has most sight corridors of its visit blocked, and its frontiers are lost (tunnel seed 3, darpa_tunnel seed 3).
+  double visit_clearance = 0.5;
   LocalMotion local_motion = LocalMotion::Optimised;  ///< the certified local planner; Follower: the reference
   LocalPlannerConfig local;  ///< its v_max and a_max are this config's (set by Explorer::create)
 
@@ -62,6 +65,7 @@ struct ExplorerStats {
   std::size_t iterations = 0;
   std::size_t visits = 0;
   std::size_t visit_waits = 0;  ///< frames a visit waited for a frame without a return inside the corridor
+  std::size_t visit_steps = 0;  ///< visits moved away from returns nearer than visit_clearance
   std::size_t replans = 0;
   std::size_t atsp_calls = 0;
   std::size_t removed_by_correction = 0;
@@ -111,6 +115,11 @@ class Explorer : public ExplorationPolicy {
   Descriptor bandDescriptor(const Frame& frame) const;
   /// When the way ahead is blocked: how far along it the body's corridor stays clear (metres); else nullopt.
   std::optional<double> blockedAhead(const Descriptor& band, const Vec3& position, double t) const;
+  /// Where a visit from `position` with descriptor D should be made instead, when returns nearer than
+  /// visit_clearance push it away (their shortfalls summed as vectors); nullopt when they do not or cancel out.
+  std::optional<Vec3> clearerVisitPoint(const Descriptor& D, const Vec3& position) const;
+  /// A fresh single-leg flight from rest to p (the visit point of the current target).
+  void flyTo(const Frame& frame, const Vec3& p, double t, Step& out);
   void failAttempt(NodeId target);
   void avoidLegAt(double t);
   void dropTarget();
@@ -133,8 +142,9 @@ class Explorer : public ExplorationPolicy {
   NodeId plan_origin_;     // the node the current plan starts on (invalid: between nodes)
   int invalid_streak_ = 0;
   int blocked_streak_ = 0;
-  int visit_waits_ = 0;         // frames waited at the current target
-  bool visit_at_rest_ = false;  // blocked at the target: visit wherever the vehicle comes to rest
+  int visit_waits_ = 0;              // frames waited at the current target
+  bool visit_at_rest_ = false;       // blocked at the target: visit wherever the vehicle comes to rest
+  std::optional<Vec3> visit_point_;  // where the visit of target_ is made, once moved away from near returns
   double last_stamp_ = -1e300;
   double plan_start_ = -1e300;  // when the current plan's own pieces start (after braking)
   bool finished_ = false;

@@ -172,6 +172,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("attempt_grace_s", ex.attempt_grace_s)
              .field("progress_timeout_s", ex.progress_timeout_s)
              .field("visit_wait_frames", ex.visit_wait_frames)
+             .field("visit_clearance", ex.visit_clearance)
              .choice("local_motion", {{"optimised", [&] { ex.local_motion = planner::LocalMotion::Optimised; }},
                                       {"follower", [&] { ex.local_motion = planner::LocalMotion::Follower; }}})
              .choice("local_backend", {{"nlopt", [&] { ex.local.backend = trajopt::Backend::NLopt; }},
@@ -236,7 +237,9 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
        }},
       {"graph",
        [&](Section& s) {
-         s.field("min_node_spacing", g.min_node_spacing).field("redundancy_range", g.redundancy_range);
+         s.field("min_node_spacing", g.min_node_spacing)
+             .field("min_frontier_spacing", g.min_frontier_spacing)
+             .field("redundancy_range", g.redundancy_range);
        }},
       {"global",
        [&](Section& s) {

@@ -73,6 +73,7 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"unreachable_removed", st.unreachable_removed},
                 {"visits", st.visits},
                 {"visit_waits", st.visit_waits},
+                {"visit_steps", st.visit_steps},
                 {"replans", st.replans},
                 {"atsp_calls", st.atsp_calls},
                 {"blocked_stops", st.blocked_stops},

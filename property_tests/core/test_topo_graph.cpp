@@ -286,18 +286,22 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
       const Node* n = g.find(a);
       RC_ASSERT(n->type == NodeType::Frontier);
       RC_ASSERT(!g.observedByWaypoints(n->position_W, f));  // GRAPH-11
-      // GRAPH-11: a node within min_node_spacing is one the visit saw behind an obstacle, never the waypoint.
+      // GRAPH-11: a node within min_node_spacing, or a frontier within min_frontier_spacing, is one the visit saw
+      // behind an obstacle, never the waypoint.
       const Node& w = *g.find(f);
       const VisibilityConfig thin = cfg.visibility.thin();
       auto hidden = [&](NodeId o) {
         return o != f && sightLine(w.descriptor, g.geometry(), w.position_W, g.find(o)->position_W,
                                    cfg.descriptor.height, thin) == Sight::BlockedByObstacle;
       };
+      auto spacing = [&](NodeId o) {
+        return g.find(o)->type == NodeType::Frontier ? std::max(cfg.min_node_spacing, cfg.min_frontier_spacing)
+                                                     : cfg.min_node_spacing;
+      };
       for (NodeId o : old_ids)
-        if ((g.find(o)->position_W - n->position_W).norm() < cfg.min_node_spacing) RC_ASSERT(hidden(o));
+        if (g.find(o) && (g.find(o)->position_W - n->position_W).norm() < spacing(o)) RC_ASSERT(hidden(o));
       for (NodeId b : v.added)
-        if (b.value < a.value && (g.find(b)->position_W - n->position_W).norm() < cfg.min_node_spacing)
-          RC_ASSERT(hidden(b));
+        if (b.value < a.value && (g.find(b)->position_W - n->position_W).norm() < spacing(b)) RC_ASSERT(hidden(b));
     }
     for (NodeId c : v.connected) {  // GRAPH-12
       const Node& w = *g.find(f);
@@ -403,6 +407,9 @@ TEST(TopoGraph, errorsNameWhatWasWrong) {
   GraphConfig bad;
   bad.min_node_spacing = -1;
   EXPECT_EQ(TopoGraph::create(bad).error().where, "graph.min_node_spacing");
+  bad = {};
+  bad.min_frontier_spacing = 6.0;  // beyond d_max
+  EXPECT_EQ(TopoGraph::create(bad).error().where, "graph.min_frontier_spacing");
   bad = {};
   bad.bounds = Box{Vec3(1, 1, 1), Vec3(0, 2, 2)};
   EXPECT_EQ(TopoGraph::create(bad).error().where, "graph.bounds");

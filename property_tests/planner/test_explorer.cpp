@@ -177,3 +177,42 @@ TEST(Explorer, aVisitWaitsForAFrameWithoutAReturnInsideTheSightCorridor) {
   EXPECT_EQ(waitsBeforeFirstVisit(0, true), 0u);
   EXPECT_EQ(waitsBeforeFirstVisit(3, false), 0u);
 }
+
+// spec: EXPL-4
+TEST(Explorer, aVisitBesideAReturnStepsAwayFromItOnce) {
+  // While the vehicle is at rest every frame holds a return 0.3 m east of it (clean for the corridor, 0.25 m,
+  // but nearer than visit_clearance, 0.5 m). At its first target it steps 0.2 m west, once, and visits there,
+  // though the return moved with it; with visit_clearance 0 it visits where it first came to rest.
+  for (const double clearance : {0.5, 0.0}) {
+    ExplorerConfig cfg;
+    cfg.local_motion = LocalMotion::Follower;
+    cfg.correction_range = 0.0;
+    cfg.visit_clearance = clearance;
+    Explorer ex = Explorer::create(cfg, noClock).value();
+    Vec3 position = Vec3::Zero();
+    std::optional<Vec3> first_rest;
+    NodeId target;
+    for (int k = 0; k < 400 && ex.stats().visits == 0; ++k) {
+      const double t = 0.1 * k;
+      if (k > 0) position = ex.trajectory().position(t);
+      Frame f = frameAt(t, position, std::nullopt);
+      const bool at_rest = k > 0 && ex.trajectory().velocity(t).norm() < 1e-9;
+      if (at_rest && target.valid() && !first_rest) first_rest = position;
+      if (at_rest)
+        for (int q = 0; q < 3; ++q) f.points_B.push_back(Vec3(0.3 + 0.001 * q, 0.0, 0.0).cast<float>());
+      ASSERT_TRUE(ex.step(f).ok());
+      if (!target.valid()) target = ex.target();
+    }
+    ASSERT_EQ(ex.stats().visits, 1u);
+    ASSERT_TRUE(first_rest.has_value());
+    const Vec3 visited = ex.graph().find(target)->position_W;
+    if (clearance > 0.0) {
+      EXPECT_EQ(ex.stats().visit_steps, 1u);
+      EXPECT_NEAR(visited.x(), first_rest->x() - 0.2, 0.01);
+      EXPECT_NEAR(visited.y(), first_rest->y(), 0.01);
+    } else {
+      EXPECT_EQ(ex.stats().visit_steps, 0u);
+      EXPECT_NEAR((visited - *first_rest).norm(), 0.0, 1e-9);
+    }
+  }
+}
