@@ -140,6 +140,7 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   if (Status s = checkPosition(position_W, "visit position"); !s) return refuse(before, s.error());
   if (Status s = checkDescriptor(D, "visit descriptor"); !s) return refuse(before, s.error());
 
+  const Vec3 vacated = n->position_W;
   index_.erase(id, n->position_W);
   n->position_W = position_W;
   index_.insert(id, position_W);
@@ -156,6 +157,7 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   VisitReport report;
   report.waypoint = id;
   grow(*n, report);
+  revive(id, vacated, report);
   last_waypoint_ = id;
   afterMutation();
   return report;
@@ -251,6 +253,41 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
     OMNITOPO_ENSURES("GRAPH-12", sightLine(w2.descriptor, geometry_, w2.position_W, nodes_[other.value].position_W,
                                            cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
     OMNITOPO_ENSURES("GRAPH-12", distance(w2.position_W, nodes_[other.value].position_W) < cfg_.descriptor.d_max);
+  }
+#endif
+}
+
+void TopoGraph::revive(NodeId visited, const Vec3& vacated, VisitReport& report) {
+  const double spacing = std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing);
+  if (spacing <= cfg_.min_node_spacing) return;
+  auto positionOf = [&](NodeId i) { return nodes_[i.value].position_W; };
+  // Only a waypoint within d_max of a candidate can have given it.
+  for (NodeId o : index_.within(vacated, cfg_.descriptor.d_max + spacing, positionOf)) {
+    if (o == visited || nodes_[o.value].type != NodeType::Waypoint) continue;
+    const Vec3 origin = nodes_[o.value].position_W;
+    const CandidateSet again = frontierCandidates(nodes_[o.value].descriptor, geometry_, origin, std::nullopt,
+                                                  cfg_.descriptor.height, cfg_.frontier, cfg_.visibility);
+    for (const Candidate& c : again.candidates) {
+      const double d = distance(c.position_W, vacated);
+      // Beyond the frontier's spacing it kept nothing out; within min_node_spacing lies the frontier itself,
+      // which its visit replaced (node correction may have moved it off an obstacle).
+      if (d > spacing || d < cfg_.min_node_spacing) continue;
+      if ((cfg_.bounds && !cfg_.bounds->contains(c.position_W)) || crowdedFrom(o, c.position_W) ||
+          observedByWaypoints(c.position_W, o))
+        continue;
+      const NodeId f = newNode(NodeType::Frontier, c.position_W, o);
+      addEdge(o, f);
+      report.revived.push_back(f);
+    }
+  }
+#ifdef OMNITOPO_CHECKED
+  for (NodeId f : report.revived) {
+    const Node& n = nodes_[f.value];
+    const double d = distance(n.position_W, vacated);
+    OMNITOPO_ENSURES("GRAPH-13", d >= cfg_.min_node_spacing && d <= spacing);
+    OMNITOPO_ENSURES("GRAPH-13", nodes_[n.parent.value].type == NodeType::Waypoint && n.parent != visited);
+    OMNITOPO_ENSURES("GRAPH-13", !observedByWaypoints(n.position_W, n.parent));
+    OMNITOPO_ENSURES("GRAPH-13", !cfg_.bounds || cfg_.bounds->contains(n.position_W));
   }
 #endif
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The sparse topological graph (paper III-A, IV-C): visited WAYPOINT nodes holding their descriptor and
-// unvisited FRONTIER nodes, joined by line-of-sight edges with Euclidean costs. Spec: GRAPH-1 .. GRAPH-12.
+// unvisited FRONTIER nodes, joined by line-of-sight edges with Euclidean costs. Spec: GRAPH-1 .. GRAPH-13.
 // Every operation either succeeds or returns an Error and leaves the graph exactly as it was (GRAPH-10).
 
 #include <cstddef>
@@ -76,6 +76,9 @@ struct VisitReport {
   std::size_t dropped_observed = 0;  ///< already observed by a historical waypoint
   std::vector<NodeId> added;         ///< the new frontier nodes
   std::vector<NodeId> connected;     ///< nodes joined to the waypoint by the connectivity update
+  /// Frontiers of other waypoints that the visited frontier's spacing had kept out (GRAPH-13), each joined to the
+  /// waypoint whose descriptor gave it.
+  std::vector<NodeId> revived;
 };
 
 /// The verdict of node correction on a target.
@@ -156,6 +159,7 @@ class TopoGraph {
   void addEdge(NodeId a, NodeId b);
   void refreshEdgeCosts(Node& n);
   void grow(Node& waypoint, VisitReport& report);
+  void revive(NodeId visited, const Vec3& vacated, VisitReport& report);
   void afterMutation();
   // GRAPH-10: the counts an error path must leave as they were.
   struct Shape {

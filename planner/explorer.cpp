@@ -12,6 +12,7 @@ ExplorerConfig ExplorerConfig::paperLiteral() {
   ExplorerConfig c;
   c.graph = GraphConfig::paperLiteral();
   c.correction_confirmations = 1;
+  c.correction_visits = false;
   c.blocked_confirmations = 0;
   c.visit_clearance = 0.0;
   return c;
@@ -281,6 +282,17 @@ void Explorer::flyTo(const Frame& frame, const Vec3& p, double t, Step& out) {
   out.timing.local_traj_ms += (clock_() - t0) * 1e3;
 }
 
+void Explorer::stopToVisit(double t, Step& out) {
+  visit_at_rest_ = true;
+  blocked_streak_ = 0;
+  invalid_streak_ = 0;
+  const Vec3 p0 = trajectory_.position(t), v0 = trajectory_.velocity(t);
+  trajectory_ = trajectory_.brakeAt(t, cfg_.a_max);
+  out.command.replanned = true;
+  OMNITOPO_ENSURES("EXPL-4",
+                   (trajectory_.position(t) - p0).norm() < 1e-9 && (trajectory_.velocity(t) - v0).norm() < 1e-9);
+}
+
 void Explorer::failAttempt(NodeId target) {
   OMNITOPO_EXPECTS("EXPL-3", graph_.find(target) != nullptr);
   if (++attempts_[target] >= cfg_.max_attempts) {
@@ -430,12 +442,17 @@ Result<Step> Explorer::step(const Frame& frame) {
     } else {
       if (const NodeId passed = lastPassedWaypoint(t); passed.valid()) current_ = passed;
       if (local_) guide_next_ = passNodes(guide_, position, guide_next_);
-      if (onFinalLeg(t) && dist < cfg_.correction_range) {
+      if (onFinalLeg(t) && dist < cfg_.correction_range && !visit_at_rest_) {
         if (!band) band = bandDescriptor(frame);
         auto check = graph_.checkTarget(target_, position, *band);
         OMNITOPO_ENSURES("EXPL-2", check.ok());
         invalid_streak_ = check.value() == TargetCheck::Invalid ? invalid_streak_ + 1 : 0;
-        if (invalid_streak_ >= cfg_.correction_confirmations) {
+        if (invalid_streak_ >= cfg_.correction_confirmations && cfg_.correction_visits) {
+          // Removed, the frontier would take with it the candidates its spacing kept out (a tunnel's mouth, seen
+          // 4.4 m off past a corner: tunnel seed 1, 35 % coverage); the view from here replaces it.
+          ++stats_.correction_visits;
+          stopToVisit(t, out);
+        } else if (invalid_streak_ >= cfg_.correction_confirmations) {
           const Status s = graph_.removeFrontier(target_);
           OMNITOPO_ENSURES("EXPL-2", s.ok());
           ++stats_.removed_by_correction;
@@ -467,13 +484,7 @@ Result<Step> Explorer::step(const Frame& frame) {
             // The block stands at the target (a corner its own leg grazes): a view from just short of it is what
             // the frontier asks for, and blocking the leg could cut off the frontier's only edge for good.
             ++stats_.blocked_visits;
-            visit_at_rest_ = true;
-            blocked_streak_ = 0;
-            const Vec3 p0 = trajectory_.position(t), v0 = trajectory_.velocity(t);
-            trajectory_ = trajectory_.brakeAt(t, cfg_.a_max);
-            out.command.replanned = true;
-            OMNITOPO_ENSURES(
-                "EXPL-4", (trajectory_.position(t) - p0).norm() < 1e-9 && (trajectory_.velocity(t) - v0).norm() < 1e-9);
+            stopToVisit(t, out);
           } else {
             avoidLegAt(t);
             failAttempt(target_);
@@ -482,7 +493,7 @@ Result<Step> Explorer::step(const Frame& frame) {
         } else if (at_rest && t > trajectory_.endTime() + cfg_.attempt_grace_s) {
           failAttempt(target_);
           need_plan = true;
-        } else if (local_) {
+        } else if (local_ && !visit_at_rest_) {
           planLocal(frame, t, out);  // every frame: keep the certified plan, or re-plan around new depth
         }
       }

@@ -33,6 +33,8 @@ struct ExplorerConfig {
   double correction_range = 5.0;     ///< node correction judges targets nearer than this, metres (braking from
                                      ///< 2 m/s at 2 m/s² takes 1 m: judge early)
   int correction_confirmations = 2;  ///< consecutive Invalid verdicts before a target is removed
+  /// Instead of removed, an Invalid target is visited where the vehicle comes to rest (false: the paper's removal).
+  bool correction_visits = true;
   double blocked_lookahead = 2.0;    ///< an obstacle this near on the way ahead stops the vehicle, metres
   double blocked_half_width = 0.15;  ///< corridor for that check, metres (the vehicle's radius)
   double blocked_height = 0.4;       ///< height band of that check, metres (the body's 0.3 m and a margin)
@@ -69,6 +71,7 @@ struct ExplorerStats {
   std::size_t replans = 0;
   std::size_t atsp_calls = 0;
   std::size_t removed_by_correction = 0;
+  std::size_t correction_visits = 0;  ///< Invalid targets visited where the vehicle came to rest
   std::size_t unreachable_removed = 0;
   std::size_t blocked_stops = 0;
   std::size_t blocked_edges = 0;
@@ -120,6 +123,8 @@ class Explorer : public ExplorationPolicy {
   std::optional<Vec3> clearerVisitPoint(const Descriptor& D, const Vec3& position) const;
   /// A fresh single-leg flight from rest to p (the visit point of the current target).
   void flyTo(const Frame& frame, const Vec3& p, double t, Step& out);
+  /// Brakes now and visits the target wherever the vehicle comes to rest (a block at it, or node correction).
+  void stopToVisit(double t, Step& out);
   void failAttempt(NodeId target);
   void avoidLegAt(double t);
   void dropTarget();

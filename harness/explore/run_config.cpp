@@ -163,6 +163,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("reach_radius", ex.reach_radius)
              .field("correction_range", ex.correction_range)
              .field("correction_confirmations", ex.correction_confirmations)
+             .field("correction_visits", ex.correction_visits)
              .field("blocked_lookahead", ex.blocked_lookahead)
              .field("blocked_half_width", ex.blocked_half_width)
              .field("blocked_height", ex.blocked_height)

@@ -70,6 +70,7 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"frontiers", g.frontierCount()},
                 {"edges", g.edgeCount()},
                 {"removed_by_correction", st.removed_by_correction},
+                {"correction_visits", st.correction_visits},
                 {"unreachable_removed", st.unreachable_removed},
                 {"visits", st.visits},
                 {"visit_waits", st.visit_waits},

@@ -272,7 +272,13 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
   RC_ASSERT(report.ok());
   for (int k = 0; k < max_visits && g.frontierCount() > 0; ++k) {
     const NodeId f = *rc::gen::elementOf(g.frontierIds());
-    const Vec3 p = g.find(f)->position_W;
+    const Vec3 vacated = g.find(f)->position_W;
+    // At the frontier, halfway along the way its parent saw clear, or from beside the start, out of sight of what
+    // the frontier's spacing kept out (node correction and blocks visit short of the frontier).
+    const int where = *rc::gen::inRange(0, 3);
+    const Vec3 p = where == 0   ? vacated
+                   : where == 1 ? Vec3(0.5 * (vacated + g.find(g.find(f)->parent)->position_W))
+                                : Vec3(start + Vec3(0.3, 0.3, 0.0));
     std::set<std::pair<std::uint32_t, std::uint32_t>> edges_before;
     for (NodeId id : g.nodeIds())
       for (const Edge& e : g.find(id)->adjacent)
@@ -308,8 +314,24 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
       RC_ASSERT(sightLine(w.descriptor, g.geometry(), w.position_W, g.find(c)->position_W, cfg.descriptor.height,
                           cfg.visibility) == Sight::Clear);
     }
-    // Nothing else changed: edges = before ∪ new frontier edges ∪ connected.
+    for (NodeId a : v.revived) {  // GRAPH-13
+      const Node* n = g.find(a);
+      RC_ASSERT(n->type == NodeType::Frontier);
+      const Node* w = g.find(n->parent);
+      RC_ASSERT(w->type == NodeType::Waypoint && w->id != f);
+      const double d = (n->position_W - vacated).norm();
+      RC_ASSERT(d >= cfg.min_node_spacing && d <= std::max(cfg.min_node_spacing, cfg.min_frontier_spacing));
+      RC_ASSERT(!g.observedByWaypoints(n->position_W, w->id));
+      RC_ASSERT(std::find(w->adjacent.begin(), w->adjacent.end(), Edge{a, (w->position_W - n->position_W).norm()}) !=
+                w->adjacent.end());
+    }
+    if (cfg.min_frontier_spacing <= cfg.min_node_spacing) RC_ASSERT(v.revived.empty());
+    // Nothing else changed: edges = before ∪ new frontier edges ∪ connected ∪ revived.
     std::set<std::pair<std::uint32_t, std::uint32_t>> expected = edges_before;
+    for (NodeId a : v.revived) {
+      const std::uint32_t w = g.find(a)->parent.value;
+      expected.insert({std::min(w, a.value), std::max(w, a.value)});
+    }
     for (NodeId a : v.added) expected.insert({std::min(f.value, a.value), std::max(f.value, a.value)});
     for (NodeId c : v.connected) expected.insert({std::min(f.value, c.value), std::max(f.value, c.value)});
     RC_ASSERT(g.edgeCount() == expected.size());
@@ -317,7 +339,7 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
 }
 }  // namespace
 
-// spec: GRAPH-11 GRAPH-12
+// spec: GRAPH-11 GRAPH-12 GRAPH-13
 RC_GTEST_PROP(TopoGraph, visitsOnASceneKeepEveryPostcondition, ()) {
   GraphConfig cfg = *rc::gen::element(GraphConfig{}, GraphConfig::paperLiteral());
   exploreScene(roomWithDoor(), cfg, Vec3(2.0, 2.0, 1.0), 12);

@@ -125,15 +125,20 @@ TEST(ExploreEndToEnd, theSegmentFollowerStaysSelectable) {
 }
 
 // spec: EXPL-2
-TEST(ExploreEndToEnd, aFrontierInsideAWallIsRemovedByNodeCorrection) {
-  explore::RunConfig cfg = explore::defaultRunConfig();
-  cfg.sim.max_sim_time_s = 400;
-  // The first frame does not see the block ahead: a frontier is placed inside it.
-  const Outcome r = runIn(roomWithBlock(), cfg, 1);
-  EXPECT_GE(r.stats.removed_by_correction, 1u);
-  EXPECT_EQ(r.rec.collisions, 0u);
-  EXPECT_TRUE(r.rec.finished);
-  EXPECT_GE(r.rec.coverage, 0.9);
+TEST(ExploreEndToEnd, aFrontierInsideAWallIsReplacedByNodeCorrection) {
+  // The first frame does not see the block ahead: a frontier is placed inside it. Node correction visits it
+  // where the vehicle stops (the default) or removes it (the paper's rule); either way the room is explored.
+  for (const bool visits : {true, false}) {
+    explore::RunConfig cfg = explore::defaultRunConfig();
+    cfg.sim.max_sim_time_s = 400;
+    cfg.explorer.correction_visits = visits;
+    const Outcome r = runIn(roomWithBlock(), cfg, 1);
+    EXPECT_GE(visits ? r.stats.correction_visits : r.stats.removed_by_correction, 1u);
+    EXPECT_EQ(visits ? r.stats.removed_by_correction : r.stats.correction_visits, 0u);
+    EXPECT_EQ(r.rec.collisions, 0u);
+    EXPECT_TRUE(r.rec.finished);
+    EXPECT_GE(r.rec.coverage, 0.9);
+  }
 }
 
 // spec: EXPL-1

@@ -216,3 +216,45 @@ TEST(Explorer, aVisitBesideAReturnStepsAwayFromItOnce) {
     }
   }
 }
+
+// spec: EXPL-2
+TEST(Explorer, nodeCorrectionVisitsAnInvalidTargetWhereTheVehicleStops) {
+  // Once the vehicle moves, a post stands on the line to its target, 0.8 m ahead: node correction finds the target
+  // Invalid. By default the vehicle brakes and visits it where it comes to rest, short of it; with
+  // correction_visits off the target is removed (the paper's rule). The blocked check is off, so only node
+  // correction acts.
+  for (const bool visits : {true, false}) {
+    ExplorerConfig cfg;
+    cfg.local_motion = LocalMotion::Follower;
+    cfg.blocked_confirmations = 0;
+    cfg.visit_clearance = 0.0;
+    cfg.correction_visits = visits;
+    Explorer ex = Explorer::create(cfg, noClock).value();
+    std::optional<Vec3> post;
+    Vec3 position = Vec3::Zero(), target_W = Vec3::Zero();
+    NodeId target;
+    for (int k = 0; k < 400 && ex.stats().visits == 0 && ex.stats().removed_by_correction == 0; ++k) {
+      const double t = 0.1 * k;
+      if (k > 0) position = ex.trajectory().position(t);
+      ASSERT_TRUE(ex.step(frameAt(t, position, post)).ok());
+      const Vec3 v = ex.trajectory().velocity(t + 0.05);
+      if (!post && v.norm() > 0.1) {
+        target = ex.target();
+        target_W = ex.graph().find(target)->position_W;
+        post = position + 0.8 * (target_W - position).normalized();
+      }
+    }
+    ASSERT_TRUE(target.valid());
+    if (visits) {
+      EXPECT_EQ(ex.stats().correction_visits, 1u);
+      EXPECT_EQ(ex.stats().removed_by_correction, 0u);
+      ASSERT_NE(ex.graph().find(target), nullptr);
+      EXPECT_EQ(ex.graph().find(target)->type, NodeType::Waypoint);
+      EXPECT_GT((ex.graph().find(target)->position_W - target_W).norm(), 1.0);
+    } else {
+      EXPECT_EQ(ex.stats().correction_visits, 0u);
+      EXPECT_EQ(ex.stats().removed_by_correction, 1u);
+      EXPECT_EQ(ex.graph().find(target), nullptr);
+    }
+  }
+}
