@@ -164,7 +164,8 @@ Descriptor Explorer::bandDescriptor(const Frame& frame) const {
   return std::move(described).value().descriptor;
 }
 
-std::optional<double> Explorer::blockedAhead(const Descriptor& band, const Vec3& position, double t) const {
+std::optional<double> Explorer::blockedAhead(const Frame& frame, std::optional<Descriptor>& band, const Vec3& position,
+                                             double t) const {
   const Vec3 v = trajectory_.velocity(t);
   // While braking from the previous plan the vehicle is stopping anyway: only the new plan's pieces count.
   if (cfg_.blocked_confirmations == 0 || v.norm() < 1e-6 || t < plan_start_) return std::nullopt;
@@ -181,12 +182,13 @@ std::optional<double> Explorer::blockedAhead(const Descriptor& band, const Vec3&
       break;
   const double ahead = std::min(cfg_.blocked_lookahead, (piece_end - position).norm());
   if (ahead <= 1e-6) return std::nullopt;
+  if (!band) band = bandDescriptor(frame);  // only now: most frames are at rest or braking
   VisibilityConfig corridor = cfg_.graph.visibility;
   corridor.rule = SightRule::Corridor;
   corridor.corridor_half_width = cfg_.blocked_half_width;
   const Vec3 dir = v.normalized();
   const auto blockedTo = [&](double range) {
-    return sightLine(band, graph_.geometry(), position, position + range * dir, cfg_.graph.descriptor.height,
+    return sightLine(*band, graph_.geometry(), position, position + range * dir, cfg_.graph.descriptor.height,
                      corridor) == Sight::BlockedByObstacle;
   };
   if (!blockedTo(ahead)) return std::nullopt;
@@ -470,8 +472,7 @@ Result<Step> Explorer::step(const Frame& frame) {
         }
         std::optional<double> clear_ahead;
         if (!local_ && !visit_at_rest_ && cfg_.blocked_confirmations > 0) {
-          if (!band) band = bandDescriptor(frame);
-          clear_ahead = blockedAhead(*band, position, t);
+          clear_ahead = blockedAhead(frame, band, position, t);
         }
         blocked_streak_ = clear_ahead ? blocked_streak_ + 1 : 0;
         if (t - progress_time_ > cfg_.progress_timeout_s) {

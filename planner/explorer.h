@@ -117,7 +117,9 @@ class Explorer : public ExplorationPolicy {
   /// This frame's descriptor in the body's height band blocked_height (the blocked check and node correction).
   Descriptor bandDescriptor(const Frame& frame) const;
   /// When the way ahead is blocked: how far along it the body's corridor stays clear (metres); else nullopt.
-  std::optional<double> blockedAhead(const Descriptor& band, const Vec3& position, double t) const;
+  /// band: this frame's bandDescriptor, made here if the check needs it and it is not made yet.
+  std::optional<double> blockedAhead(const Frame& frame, std::optional<Descriptor>& band, const Vec3& position,
+                                     double t) const;
   /// Where a visit from `position` with descriptor D should be made instead, when returns nearer than
   /// visit_clearance push it away (their shortfalls summed as vectors); nullopt when they do not or cancel out.
   std::optional<Vec3> clearerVisitPoint(const Descriptor& D, const Vec3& position) const;
