@@ -32,7 +32,7 @@ struct ExplorerConfig {
   double reach_radius = 0.3;         ///< a target this near (horizontally) is visited, metres
   double correction_range = 5.0;     ///< node correction judges targets nearer than this, metres (braking from
                                      ///< 2 m/s at 2 m/s² takes 1 m: judge early)
-  int correction_confirmations = 2;  ///< consecutive Invalid verdicts before a target is removed
+  int correction_confirmations = 2;  ///< consecutive Invalid verdicts before node correction acts on a target
   /// Instead of removed, an Invalid target is visited where the vehicle comes to rest (false: the paper's removal).
   bool correction_visits = true;
   double blocked_lookahead = 2.0;    ///< an obstacle this near on the way ahead stops the vehicle, metres
@@ -150,7 +150,7 @@ class Explorer : public ExplorationPolicy {
   int invalid_streak_ = 0;
   int blocked_streak_ = 0;
   int visit_waits_ = 0;              // frames waited at the current target
-  bool visit_at_rest_ = false;       // blocked at the target: visit wherever the vehicle comes to rest
+  bool visit_at_rest_ = false;       // stopToVisit: visit wherever the vehicle comes to rest
   std::optional<Vec3> visit_point_;  // where the visit of target_ is made, once moved away from near returns
   double last_stamp_ = -1e300;
   double plan_start_ = -1e300;  // when the current plan's own pieces start (after braking)
