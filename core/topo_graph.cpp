@@ -174,13 +174,14 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   return false;
 }
 
+double TopoGraph::frontierSpacing() const { return std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing); }
+
 double TopoGraph::spacingOf(const Node& n) const {
-  return n.type == NodeType::Frontier ? std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing)
-                                      : cfg_.min_node_spacing;
+  return n.type == NodeType::Frontier ? frontierSpacing() : cfg_.min_node_spacing;
 }
 
 bool TopoGraph::crowdedFrom(NodeId w, const Vec3& p) const {
-  const double reach = std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing);
+  const double reach = frontierSpacing();
   if (reach <= 0.0) return false;
   const Node& wn = nodes_[w.value];
   const VisibilityConfig thin = cfg_.visibility.thin();
@@ -238,7 +239,7 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
 #ifdef OMNITOPO_CHECKED
   for (NodeId f : report.added) {
     OMNITOPO_ENSURES("GRAPH-11", !observedByWaypoints(nodes_[f.value].position_W, wid));
-    const double reach = std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing);
+    const double reach = frontierSpacing();
     for (NodeId o : index_.within(nodes_[f.value].position_W, reach, positionOf))
       OMNITOPO_ENSURES(
           "GRAPH-11",
@@ -258,7 +259,7 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
 }
 
 void TopoGraph::revive(NodeId visited, const Vec3& vacated, VisitReport& report) {
-  const double spacing = std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing);
+  const double spacing = frontierSpacing();
   if (spacing <= cfg_.min_node_spacing) return;
   auto positionOf = [&](NodeId i) { return nodes_[i.value].position_W; };
   // Only a waypoint within d_max of a candidate can have given it.

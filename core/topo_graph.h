@@ -114,6 +114,8 @@ class TopoGraph {
   /// How near a candidate may come to node n: min_node_spacing, or for a FRONTIER the larger of it and
   /// min_frontier_spacing (GRAPH-11).
   double spacingOf(const Node& n) const;
+  /// The larger of min_node_spacing and min_frontier_spacing: the farthest any node crowds a candidate.
+  double frontierSpacing() const;
 
   /// The node with this id, or nullptr if it never existed or was removed.
   const Node* find(NodeId id) const;

@@ -470,10 +470,8 @@ Result<Step> Explorer::step(const Frame& frame) {
           progress_best_ = remaining;
           progress_time_ = t;
         }
-        std::optional<double> clear_ahead;
-        if (!local_ && !visit_at_rest_ && cfg_.blocked_confirmations > 0) {
-          clear_ahead = blockedAhead(frame, band, position, t);
-        }
+        const std::optional<double> clear_ahead =
+            local_ || visit_at_rest_ ? std::nullopt : blockedAhead(frame, band, position, t);
         blocked_streak_ = clear_ahead ? blocked_streak_ + 1 : 0;
         if (t - progress_time_ > cfg_.progress_timeout_s) {
           failAttempt(target_);
