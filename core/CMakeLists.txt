@@ -2,6 +2,7 @@
 add_library(omnitopo_core STATIC
   contract.cpp
   descriptor.cpp
+  packed_descriptor.cpp
   visibility.cpp
   frontier.cpp
   spatial_hash.cpp

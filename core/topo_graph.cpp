@@ -92,27 +92,12 @@ NodeId TopoGraph::newNode(NodeType type, const Vec3& p, NodeId parent) {
 void TopoGraph::addEdge(NodeId a, NodeId b) {
   Node& na = nodes_[a.value];
   Node& nb = nodes_[b.value];
-  const double c = distance(na.position_W, nb.position_W);
-  auto insertSorted = [](auto& v, auto value, auto key) {
-    v.insert(std::upper_bound(v.begin(), v.end(), value, [&](const auto& x, const auto& y) { return key(x) < key(y); }),
-             value);
+  auto insertSorted = [](std::vector<Edge>& v, Edge e) {
+    v.insert(std::upper_bound(v.begin(), v.end(), e, [](const Edge& x, const Edge& y) { return x.to < y.to; }), e);
   };
-  auto edgeKey = [](const Edge& e) { return e.to; };
-  auto idKey = [](NodeId id) { return id; };
-  insertSorted(na.adjacent, Edge{b, c}, edgeKey);
-  insertSorted(nb.adjacent, Edge{a, c}, edgeKey);
-  if (nb.type == NodeType::Frontier) insertSorted(na.frontier_adjacent, b, idKey);
-  if (na.type == NodeType::Frontier) insertSorted(nb.frontier_adjacent, a, idKey);
+  insertSorted(na.adjacent, Edge{b});
+  insertSorted(nb.adjacent, Edge{a});
   ++edges_;
-}
-
-void TopoGraph::refreshEdgeCosts(Node& n) {
-  for (Edge& e : n.adjacent) {
-    Node& other = nodes_[e.to.value];
-    e.cost = distance(n.position_W, other.position_W);
-    for (Edge& back : other.adjacent)
-      if (back.to == n.id) back.cost = distance(other.position_W, n.position_W);
-  }
 }
 
 Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor& D) {
@@ -121,7 +106,7 @@ Result<VisitReport> TopoGraph::addStart(const Vec3& position_W, const Descriptor
   if (Status s = checkPosition(position_W, "start"); !s) return refuse(before, s.error());
   if (Status s = checkDescriptor(D, "start"); !s) return refuse(before, s.error());
   const NodeId id = newNode(NodeType::Waypoint, position_W, NodeId{});
-  nodes_[id.value].descriptor = D;
+  nodes_[id.value].descriptor = PackedDescriptor::pack(D);
   start_ = id;
   VisitReport report;
   report.waypoint = id;
@@ -145,15 +130,9 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   n->position_W = position_W;
   index_.insert(id, position_W);
   n->type = NodeType::Waypoint;
-  n->descriptor = D;
+  n->descriptor = PackedDescriptor::pack(D);
   --frontiers_;
   ++waypoints_;
-  for (const Edge& e : n->adjacent) {
-    auto& f = nodes_[e.to.value].frontier_adjacent;
-    f.erase(std::remove(f.begin(), f.end(), id), f.end());
-  }
-  refreshEdgeCosts(*n);
-
   VisitReport report;
   report.waypoint = id;
   grow(*n, report);
@@ -163,12 +142,34 @@ Result<VisitReport> TopoGraph::visit(NodeId id, const Vec3& position_W, const De
   return report;
 }
 
+double TopoGraph::edgeCost(NodeId a, NodeId b) const {
+  const Node* na = find(a);
+  const Node* nb = find(b);
+  OMNITOPO_EXPECTS("GRAPH-2", na != nullptr && nb != nullptr);
+#ifdef OMNITOPO_CHECKED
+  OMNITOPO_EXPECTS("GRAPH-2", std::binary_search(na->adjacent.begin(), na->adjacent.end(), Edge{b},
+                                                 [](const Edge& x, const Edge& y) { return x.to < y.to; }));
+#endif
+  return distance(na->position_W, nb->position_W);
+}
+
+std::vector<NodeId> TopoGraph::frontierNeighbours(NodeId id) const {
+  const Node* n = find(id);
+  OMNITOPO_EXPECTS("GRAPH-3", n != nullptr);
+  std::vector<NodeId> out;
+  for (const Edge& e : n->adjacent)
+    if (nodes_[e.to.value].type == NodeType::Frontier) out.push_back(e.to);
+  OMNITOPO_ENSURES("GRAPH-3", std::is_sorted(out.begin(), out.end()));
+  return out;
+}
+
 bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   const double range = cfg_.redundancy_range > 0.0 ? cfg_.redundancy_range : cfg_.descriptor.d_max;
   for (NodeId h : index_.within(p, range, [&](NodeId i) { return nodes_[i.value].position_W; })) {
     const Node& hn = nodes_[h.value];
     if (h == except || hn.type != NodeType::Waypoint) continue;
-    if (sightLine(hn.descriptor, geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) == Sight::Clear)
+    if (sightLine(hn.descriptor.unpack(), geometry_, hn.position_W, p, cfg_.descriptor.height, cfg_.visibility) ==
+        Sight::Clear)
       return true;
   }
   return false;
@@ -181,13 +182,16 @@ double TopoGraph::spacingOf(const Node& n) const {
 }
 
 bool TopoGraph::crowdedFrom(NodeId w, const Vec3& p) const {
+  return crowdedFrom(nodes_[w.value], nodes_[w.value].descriptor.unpack(), p);
+}
+
+bool TopoGraph::crowdedFrom(const Node& wn, const Descriptor& Dw, const Vec3& p) const {
   const double reach = frontierSpacing();
   if (reach <= 0.0) return false;
-  const Node& wn = nodes_[w.value];
   const VisibilityConfig thin = cfg_.visibility.thin();
   for (NodeId o : index_.within(p, reach, [&](NodeId i) { return nodes_[i.value].position_W; })) {
     if (distance(nodes_[o.value].position_W, p) > spacingOf(nodes_[o.value])) continue;
-    if (sightLine(wn.descriptor, geometry_, wn.position_W, nodes_[o.value].position_W, cfg_.descriptor.height, thin) !=
+    if (sightLine(Dw, geometry_, wn.position_W, nodes_[o.value].position_W, cfg_.descriptor.height, thin) !=
         Sight::BlockedByObstacle)
       return true;
   }
@@ -201,15 +205,17 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
     const Vec3 d = nodes_[last_waypoint_.value].position_W - waypoint_ref.position_W;
     if (d.head<2>().norm() > 0.0) prev_heading = std::atan2(d.y(), d.x());
   }
-  report.candidates = frontierCandidates(waypoint_ref.descriptor, geometry_, waypoint_ref.position_W, prev_heading,
-                                         cfg_.descriptor.height, cfg_.frontier, cfg_.visibility);
+  // Every decision reads the packed descriptor, as every later reader of this waypoint will (DESC-8).
+  const Descriptor Dw = waypoint_ref.descriptor.unpack();
+  report.candidates = frontierCandidates(Dw, geometry_, waypoint_ref.position_W, prev_heading, cfg_.descriptor.height,
+                                         cfg_.frontier, cfg_.visibility);
   auto positionOf = [&](NodeId i) { return nodes_[i.value].position_W; };
   for (const Candidate& c : report.candidates.candidates) {
     if (cfg_.bounds && !cfg_.bounds->contains(c.position_W)) {
       ++report.dropped_bounds;
       continue;
     }
-    if (crowdedFrom(wid, c.position_W)) {
+    if (crowdedFrom(nodes_[wid.value], Dw, c.position_W)) {
       ++report.dropped_spacing;
       continue;
     }
@@ -227,11 +233,11 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   for (NodeId other : index_.within(origin, cfg_.descriptor.d_max, positionOf)) {
     if (other == wid) continue;
     const auto& adj = nodes_[wid.value].adjacent;
-    if (std::binary_search(adj.begin(), adj.end(), Edge{other, 0.0},
+    if (std::binary_search(adj.begin(), adj.end(), Edge{other},
                            [](const Edge& a, const Edge& b) { return a.to < b.to; }))
       continue;
-    if (sightLine(nodes_[wid.value].descriptor, geometry_, origin, nodes_[other.value].position_W,
-                  cfg_.descriptor.height, cfg_.visibility) == Sight::Clear) {
+    if (sightLine(Dw, geometry_, origin, nodes_[other.value].position_W, cfg_.descriptor.height, cfg_.visibility) ==
+        Sight::Clear) {
       addEdge(wid, other);
       report.connected.push_back(other);
     }
@@ -245,14 +251,15 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
           "GRAPH-11",
           o.value >= f.value ||
               distance(nodes_[o.value].position_W, nodes_[f.value].position_W) > spacingOf(nodes_[o.value]) ||
-              (o != wid && sightLine(nodes_[wid.value].descriptor, geometry_, origin, nodes_[o.value].position_W,
-                                     cfg_.descriptor.height, cfg_.visibility.thin()) == Sight::BlockedByObstacle));
+              (o != wid && sightLine(Dw, geometry_, origin, nodes_[o.value].position_W, cfg_.descriptor.height,
+                                     cfg_.visibility.thin()) == Sight::BlockedByObstacle));
     OMNITOPO_ENSURES("GRAPH-11", !cfg_.bounds || cfg_.bounds->contains(nodes_[f.value].position_W));
   }
   for (NodeId other : report.connected) {
     const Node& w2 = nodes_[wid.value];
-    OMNITOPO_ENSURES("GRAPH-12", sightLine(w2.descriptor, geometry_, w2.position_W, nodes_[other.value].position_W,
-                                           cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
+    OMNITOPO_ENSURES("GRAPH-12",
+                     sightLine(w2.descriptor.unpack(), geometry_, w2.position_W, nodes_[other.value].position_W,
+                               cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
     OMNITOPO_ENSURES("GRAPH-12", distance(w2.position_W, nodes_[other.value].position_W) < cfg_.descriptor.d_max);
   }
 #endif
@@ -266,14 +273,15 @@ void TopoGraph::revive(NodeId visited, const Vec3& vacated, VisitReport& report)
   for (NodeId o : index_.within(vacated, cfg_.descriptor.d_max + spacing, positionOf)) {
     if (o == visited || nodes_[o.value].type != NodeType::Waypoint) continue;
     const Vec3 origin = nodes_[o.value].position_W;
-    const CandidateSet again = frontierCandidates(nodes_[o.value].descriptor, geometry_, origin, std::nullopt,
-                                                  cfg_.descriptor.height, cfg_.frontier, cfg_.visibility);
+    const Descriptor Do = nodes_[o.value].descriptor.unpack();
+    const CandidateSet again =
+        frontierCandidates(Do, geometry_, origin, std::nullopt, cfg_.descriptor.height, cfg_.frontier, cfg_.visibility);
     for (const Candidate& c : again.candidates) {
       const double d = distance(c.position_W, vacated);
       // Beyond the frontier's spacing it kept nothing out; within min_node_spacing lies the frontier itself,
       // which its visit replaced (node correction may have moved it off an obstacle).
       if (d > spacing || d < cfg_.min_node_spacing) continue;
-      if ((cfg_.bounds && !cfg_.bounds->contains(c.position_W)) || crowdedFrom(o, c.position_W) ||
+      if ((cfg_.bounds && !cfg_.bounds->contains(c.position_W)) || crowdedFrom(nodes_[o.value], Do, c.position_W) ||
           observedByWaypoints(c.position_W, o))
         continue;
       const NodeId f = newNode(NodeType::Frontier, c.position_W, o);
@@ -329,13 +337,10 @@ Status TopoGraph::removeFrontier(NodeId id) {
     other.adjacent.erase(
         std::remove_if(other.adjacent.begin(), other.adjacent.end(), [&](const Edge& x) { return x.to == id; }),
         other.adjacent.end());
-    other.frontier_adjacent.erase(std::remove(other.frontier_adjacent.begin(), other.frontier_adjacent.end(), id),
-                                  other.frontier_adjacent.end());
     --edges_;
   }
   index_.erase(id, n->position_W);
   n->adjacent = {};
-  n->frontier_adjacent = {};
   alive_[id.value] = false;
   --frontiers_;
   ++removed_;
@@ -387,8 +392,7 @@ std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
 std::size_t TopoGraph::bytes() const {
   std::size_t b =
       sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() + geometry_.bytes();
-  for (const Node& n : nodes_)
-    b += n.adjacent.capacity() * sizeof(Edge) + n.frontier_adjacent.capacity() * sizeof(NodeId) + n.descriptor.bytes();
+  for (const Node& n : nodes_) b += n.adjacent.capacity() * sizeof(Edge) + n.descriptor.bytes();
   return b;
 }
 
@@ -420,7 +424,7 @@ void TopoGraph::checkInvariants() const {
     OMNITOPO_INVARIANT("GRAPH-6", n.id.value < nodes_.size() && &nodes_[n.id.value] == &n);
     if (!alive_[n.id.value]) {
       ++removed;
-      OMNITOPO_INVARIANT("GRAPH-6", n.adjacent.empty() && n.frontier_adjacent.empty() && n.type == NodeType::Frontier);
+      OMNITOPO_INVARIANT("GRAPH-6", n.adjacent.empty() && n.type == NodeType::Frontier);
       OMNITOPO_INVARIANT("GRAPH-6", !index_.containsAt(n.id, n.position_W));
       continue;
     }
@@ -430,10 +434,9 @@ void TopoGraph::checkInvariants() const {
     if (n.type == NodeType::Waypoint)
       OMNITOPO_INVARIANT("GRAPH-4", n.descriptor.size() == geometry_.size() &&
                                         n.descriptor.dMax() == static_cast<float>(cfg_.descriptor.d_max) &&
-                                        n.descriptor.entriesInRange());
+                                        n.descriptor.unpack().entriesInRange());
     else
       OMNITOPO_INVARIANT("GRAPH-4", n.descriptor.empty());
-    std::vector<NodeId> expected_frontiers;
     for (std::size_t k = 0; k < n.adjacent.size(); ++k) {
       const Edge& e = n.adjacent[k];
       OMNITOPO_INVARIANT("GRAPH-1", e.to != n.id);
@@ -443,11 +446,9 @@ void TopoGraph::checkInvariants() const {
       const auto back =
           std::find_if(other->adjacent.begin(), other->adjacent.end(), [&](const Edge& x) { return x.to == n.id; });
       OMNITOPO_INVARIANT("GRAPH-1", back != other->adjacent.end());
-      OMNITOPO_INVARIANT("GRAPH-2", e.cost == distance(n.position_W, other->position_W) && back->cost == e.cost);
-      if (other->type == NodeType::Frontier) expected_frontiers.push_back(e.to);
+      OMNITOPO_INVARIANT("GRAPH-2", edgeCost(n.id, e.to) == edgeCost(e.to, n.id));
       ++half_edges;
     }
-    OMNITOPO_INVARIANT("GRAPH-3", n.frontier_adjacent == expected_frontiers);
     if (n.id != start_) {
       const Node* p = find(n.parent);
       OMNITOPO_INVARIANT("GRAPH-5", p != nullptr && p->type == NodeType::Waypoint);

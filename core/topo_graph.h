@@ -11,6 +11,7 @@
 #include "core/descriptor.h"
 #include "core/frontier.h"
 #include "core/node_id.h"
+#include "core/packed_descriptor.h"
 #include "core/spatial_hash.h"
 #include "core/visibility.h"
 
@@ -19,22 +20,21 @@ namespace omnitopo {
 /// Visited (WAYPOINT) or not yet visited (FRONTIER).
 enum class NodeType { Waypoint, Frontier };
 
-/// One half of an undirected edge, stored at each end.
+/// One half of an undirected edge, stored at each end. Its cost is not stored: TopoGraph::edgeCost computes it
+/// from the ends' positions (GRAPH-2), so a visit that moves a node can leave no cost stale.
 struct Edge {
   NodeId to;
-  double cost = 0.0;  ///< Euclidean distance between the ends, metres (GRAPH-2)
   bool operator==(const Edge&) const = default;
 };
 
-/// A graph node. Frontiers hold an empty descriptor.
+/// A graph node. A waypoint holds its visit's descriptor packed; frontiers hold none.
 struct Node {
   NodeId id;
   NodeType type = NodeType::Frontier;
   Vec3 position_W = Vec3::Zero();
-  Descriptor descriptor;                  ///< n sectors for a waypoint, empty for a frontier (GRAPH-4)
-  std::vector<Edge> adjacent;             ///< N_adj and C_adj, ascending by id
-  std::vector<NodeId> frontier_adjacent;  ///< N^f_adj = adjacent ∩ FRONTIER, ascending (GRAPH-3)
-  NodeId parent;                          ///< the waypoint that created this node; invalid for the start
+  PackedDescriptor descriptor;  ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, DESC-8)
+  std::vector<Edge> adjacent;   ///< N_adj, ascending by id; N^f_adj is TopoGraph::frontierNeighbours
+  NodeId parent;                ///< the waypoint that created this node; invalid for the start
   bool operator==(const Node&) const = default;
 };
 
@@ -119,6 +119,10 @@ class TopoGraph {
 
   /// The node with this id, or nullptr if it never existed or was removed.
   const Node* find(NodeId id) const;
+  /// GRAPH-3: N^f_adj, the live node id's neighbours that are FRONTIER nodes, ascending; computed, never stored.
+  std::vector<NodeId> frontierNeighbours(NodeId id) const;
+  /// GRAPH-2: the cost of the edge between live nodes a and b, ‖P_a − P_b‖ in metres, the same from either end.
+  double edgeCost(NodeId a, NodeId b) const;
   /// The start node, if added.
   NodeId start() const { return start_; }
   /// The waypoint visited last (the start before any visit).
@@ -156,10 +160,10 @@ class TopoGraph {
   explicit TopoGraph(const GraphConfig& cfg);
   Status checkDescriptor(const Descriptor& D, const char* where) const;
   Status checkPosition(const Vec3& p, const char* where) const;
+  bool crowdedFrom(const Node& wn, const Descriptor& Dw, const Vec3& p) const;
   Node* live(NodeId id);
   NodeId newNode(NodeType type, const Vec3& p, NodeId parent);
   void addEdge(NodeId a, NodeId b);
-  void refreshEdgeCosts(Node& n);
   void grow(Node& waypoint, VisitReport& report);
   void revive(NodeId visited, const Vec3& vacated, VisitReport& report);
   void afterMutation();

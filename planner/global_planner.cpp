@@ -20,15 +20,15 @@ std::optional<GlobalPlan> planGlobal(const TopoGraph& g, NodeId current, const s
   auto isExcluded = [&](NodeId id) { return std::find(excluded.begin(), excluded.end(), id) != excluded.end(); };
 
   if (cfg.nearest_neighbour_first) {
-    const Edge* best = nullptr;
-    for (const Edge& e : cur->adjacent)
-      if (g.find(e.to)->type == NodeType::Frontier && !isExcluded(e.to) && !avoid.contains(current, e.to) &&
-          (!best || e.cost < best->cost))
-        best = &e;
+    std::optional<NodeId> best;
+    for (NodeId f : g.frontierNeighbours(current))
+      if (!isExcluded(f) && !avoid.contains(current, f) &&
+          (!best || g.edgeCost(current, f) < g.edgeCost(current, *best)))
+        best = f;
     if (best) {
       GlobalPlan plan;
-      plan.target = best->to;
-      plan.path = {{current, best->to}, best->cost};
+      plan.target = *best;
+      plan.path = {{current, *best}, g.edgeCost(current, *best)};
       return plan;
     }
   }

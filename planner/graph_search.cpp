@@ -48,7 +48,7 @@ std::optional<GraphPath> shortestPath(const TopoGraph& g, NodeId from, NodeId to
     if (cur == to.value) break;
     for (const Edge& e : g.find(NodeId{cur})->adjacent) {
       if (avoid.contains(NodeId{cur}, e.to)) continue;
-      const double d = dist[cur] + e.cost;
+      const double d = dist[cur] + g.edgeCost(NodeId{cur}, e.to);
       if (d < dist[e.to.value]) {
         dist[e.to.value] = d;
         prev[e.to.value] = cur;
@@ -77,7 +77,7 @@ std::vector<double> distancesFrom(const TopoGraph& g, NodeId from, const EdgeSet
     if (d > dist[cur]) continue;
     for (const Edge& e : g.find(NodeId{cur})->adjacent) {
       if (avoid.contains(NodeId{cur}, e.to)) continue;
-      const double nd = d + e.cost;
+      const double nd = d + g.edgeCost(NodeId{cur}, e.to);
       if (nd < dist[e.to.value]) {
         dist[e.to.value] = nd;
         open.push({nd, e.to.value});

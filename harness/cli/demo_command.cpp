@@ -191,7 +191,7 @@ nlohmann::json runDemo() {
   for (NodeId id : g.nodeIds()) {
     const Node& node = *g.find(id);
     nlohmann::json adj = nlohmann::json::array();
-    for (const Edge& e : node.adjacent) adj.push_back({{"to", e.to.value}, {"cost", e.cost}});
+    for (const Edge& e : node.adjacent) adj.push_back({{"to", e.to.value}, {"cost", g.edgeCost(node.id, e.to)}});
     nodes.push_back({{"id", id.value},
                      {"type", node.type == NodeType::Waypoint ? "waypoint" : "frontier"},
                      {"position_W", {node.position_W.x(), node.position_W.y(), node.position_W.z()}},

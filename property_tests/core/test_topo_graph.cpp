@@ -86,7 +86,15 @@ void compare(const Model& m, const TopoGraph& g) {
     RC_ASSERT(n->type == m.nodes[i].type);
     RC_ASSERT(n->position_W == m.nodes[i].position);
     (n->type == NodeType::Waypoint ? w : f)++;
-    for (const Edge& e : n->adjacent) RC_ASSERT(m.edges.count({std::min(i, e.to.value), std::max(i, e.to.value)}) == 1);
+    std::vector<NodeId> frontier_neighbours;
+    for (const Edge& e : n->adjacent) {
+      RC_ASSERT(m.edges.count({std::min(i, e.to.value), std::max(i, e.to.value)}) == 1);
+      // GRAPH-2: the cost follows the model's positions, however visits have moved them, from either end.
+      RC_ASSERT(g.edgeCost(n->id, e.to) == (m.nodes[i].position - m.nodes[e.to.value].position).norm());
+      RC_ASSERT(g.edgeCost(e.to, n->id) == g.edgeCost(n->id, e.to));
+      if (m.nodes[e.to.value].type == NodeType::Frontier) frontier_neighbours.push_back(e.to);
+    }
+    RC_ASSERT(g.frontierNeighbours(n->id) == frontier_neighbours);  // GRAPH-3
   }
   RC_ASSERT(g.edgeCount() == m.edges.size());
   RC_ASSERT(g.waypointCount() == w);
@@ -297,7 +305,7 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
       const Node& w = *g.find(f);
       const VisibilityConfig thin = cfg.visibility.thin();
       auto hidden = [&](NodeId o) {
-        return o != f && sightLine(w.descriptor, g.geometry(), w.position_W, g.find(o)->position_W,
+        return o != f && sightLine(w.descriptor.unpack(), g.geometry(), w.position_W, g.find(o)->position_W,
                                    cfg.descriptor.height, thin) == Sight::BlockedByObstacle;
       };
       auto spacing = [&](NodeId o) {
@@ -311,8 +319,8 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
     }
     for (NodeId c : v.connected) {  // GRAPH-12
       const Node& w = *g.find(f);
-      RC_ASSERT(sightLine(w.descriptor, g.geometry(), w.position_W, g.find(c)->position_W, cfg.descriptor.height,
-                          cfg.visibility) == Sight::Clear);
+      RC_ASSERT(sightLine(w.descriptor.unpack(), g.geometry(), w.position_W, g.find(c)->position_W,
+                          cfg.descriptor.height, cfg.visibility) == Sight::Clear);
     }
     for (NodeId a : v.revived) {  // GRAPH-13
       const Node* n = g.find(a);
@@ -322,8 +330,7 @@ void exploreScene(const Scene& scene, const GraphConfig& cfg, Vec3 start, int ma
       const double d = (n->position_W - vacated).norm();
       RC_ASSERT(d >= cfg.min_node_spacing && d <= std::max(cfg.min_node_spacing, cfg.min_frontier_spacing));
       RC_ASSERT(!g.observedByWaypoints(n->position_W, w->id));
-      RC_ASSERT(std::find(w->adjacent.begin(), w->adjacent.end(), Edge{a, (w->position_W - n->position_W).norm()}) !=
-                w->adjacent.end());
+      RC_ASSERT(std::find(w->adjacent.begin(), w->adjacent.end(), Edge{a}) != w->adjacent.end());
     }
     if (cfg.min_frontier_spacing <= cfg.min_node_spacing) RC_ASSERT(v.revived.empty());
     // Nothing else changed: edges = before ∪ new frontier edges ∪ connected ∪ revived.

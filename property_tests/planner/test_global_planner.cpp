@@ -25,7 +25,7 @@ RC_GTEST_PROP(GlobalPlanner, shortcutPicksTheNearestAdjacentFrontier, ()) {
   const Node* n = g.find(cur);
   double best = INFINITY;
   for (const Edge& e : n->adjacent)
-    if (g.find(e.to)->type == NodeType::Frontier) best = std::min(best, e.cost);
+    if (g.find(e.to)->type == NodeType::Frontier) best = std::min(best, g.edgeCost(cur, e.to));
   if (std::isfinite(best)) {
     RC_ASSERT(!plan->used_atsp);
     RC_ASSERT(plan->path.cost == best);

@@ -40,7 +40,7 @@ RC_GTEST_PROP(GraphSearch, aStarCostEqualsDijkstraAndFollowsEdges, ()) {
     const auto e =
         std::find_if(n->adjacent.begin(), n->adjacent.end(), [&](const Edge& x) { return x.to == path->nodes[k]; });
     RC_ASSERT(e != n->adjacent.end());
-    sum += e->cost;
+    sum += g.edgeCost(path->nodes[k - 1], path->nodes[k]);
   }
   RC_ASSERT(std::abs(sum - path->cost) < 1e-9);
   RC_ASSERT(std::abs(path->cost - d[b.value]) < 1e-9);
