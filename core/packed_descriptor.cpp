@@ -110,8 +110,7 @@ PackedDescriptor PackedDescriptor::pack(const Descriptor& D) {
   P.nibbles_ = encode(D);
 #ifdef OMNITOPO_CHECKED
   const Descriptor Q = P.unpack();
-  for (int j = 0; j < D.size(); ++j)
-    OMNITOPO_ENSURES("DESC-8", Q[j] == packLevel(packCode(D[j], D.dMax()), D.dMax()));
+  for (int j = 0; j < D.size(); ++j) OMNITOPO_ENSURES("DESC-8", Q[j] == packLevel(packCode(D[j], D.dMax()), D.dMax()));
   OMNITOPO_ENSURES("DESC-8", encode(Q) == P.nibbles_);
 #endif
   return P;

@@ -18,18 +18,18 @@ namespace {
 
 /// Entries from below the lowest level up to d_max, with runs of empty sectors.
 rc::Gen<Descriptor> genStoredDescriptor() {
-  return rc::gen::mapcat(rc::gen::pair(rc::gen::inRange(1, 400), rc::gen::element(0.01f, 1.0f, 5.0f, 7.5f, 1e4f)),
-                         [](const std::pair<int, float>& nd) {
-                           const float d_max = nd.second;
-                           auto entry = rc::gen::weightedOneOf<float>({
-                               {3, rc::gen::just(d_max)},
-                               {5, rc::gen::map(rc::gen::inRange(1, 100001),
-                                                [=](int v) { return d_max * static_cast<float>(v) / 100000.0f; })},
-                           });
-                           return rc::gen::map(
-                               rc::gen::container<std::vector<float>>(static_cast<std::size_t>(nd.first), entry),
-                               [=](std::vector<float> r) { return Descriptor::fromRanges(std::move(r), d_max).value(); });
-                         });
+  return rc::gen::mapcat(
+      rc::gen::pair(rc::gen::inRange(1, 400), rc::gen::element(0.01f, 1.0f, 5.0f, 7.5f, 1e4f)),
+      [](const std::pair<int, float>& nd) {
+        const float d_max = nd.second;
+        auto entry = rc::gen::weightedOneOf<float>({
+            {3, rc::gen::just(d_max)},
+            {5, rc::gen::map(rc::gen::inRange(1, 100001),
+                             [=](int v) { return d_max * static_cast<float>(v) / 100000.0f; })},
+        });
+        return rc::gen::map(rc::gen::container<std::vector<float>>(static_cast<std::size_t>(nd.first), entry),
+                            [=](std::vector<float> r) { return Descriptor::fromRanges(std::move(r), d_max).value(); });
+      });
 }
 
 }  // namespace
