@@ -27,6 +27,7 @@ class NibbleWriter {
       bytes_.back() = static_cast<std::uint8_t>(bytes_.back() | (symbol << 4));
     ++count_;
   }
+  /// The bytes in a vector of exactly their size (PackedDescriptor::bytes counts capacity).
   std::vector<std::uint8_t> take() { return {bytes_.begin(), bytes_.end()}; }
 
  private:

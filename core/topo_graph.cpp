@@ -92,11 +92,8 @@ NodeId TopoGraph::newNode(NodeType type, const Vec3& p, NodeId parent) {
 void TopoGraph::addEdge(NodeId a, NodeId b) {
   Node& na = nodes_[a.value];
   Node& nb = nodes_[b.value];
-  auto insertSorted = [](std::vector<Edge>& v, Edge e) {
-    v.insert(std::upper_bound(v.begin(), v.end(), e, [](const Edge& x, const Edge& y) { return x.to < y.to; }), e);
-  };
-  insertSorted(na.adjacent, Edge{b});
-  insertSorted(nb.adjacent, Edge{a});
+  na.adjacent.insert(std::upper_bound(na.adjacent.begin(), na.adjacent.end(), Edge{b}), Edge{b});
+  nb.adjacent.insert(std::upper_bound(nb.adjacent.begin(), nb.adjacent.end(), Edge{a}), Edge{a});
   ++edges_;
 }
 
@@ -147,8 +144,7 @@ double TopoGraph::edgeCost(NodeId a, NodeId b) const {
   const Node* nb = find(b);
   OMNITOPO_EXPECTS("GRAPH-2", na != nullptr && nb != nullptr);
 #ifdef OMNITOPO_CHECKED
-  OMNITOPO_EXPECTS("GRAPH-2", std::binary_search(na->adjacent.begin(), na->adjacent.end(), Edge{b},
-                                                 [](const Edge& x, const Edge& y) { return x.to < y.to; }));
+  OMNITOPO_EXPECTS("GRAPH-2", std::binary_search(na->adjacent.begin(), na->adjacent.end(), Edge{b}));
 #endif
   return distance(na->position_W, nb->position_W);
 }
@@ -179,10 +175,6 @@ double TopoGraph::frontierSpacing() const { return std::max(cfg_.min_node_spacin
 
 double TopoGraph::spacingOf(const Node& n) const {
   return n.type == NodeType::Frontier ? frontierSpacing() : cfg_.min_node_spacing;
-}
-
-bool TopoGraph::crowdedFrom(NodeId w, const Vec3& p) const {
-  return crowdedFrom(nodes_[w.value], nodes_[w.value].descriptor.unpack(), p);
 }
 
 bool TopoGraph::crowdedFrom(const Node& wn, const Descriptor& Dw, const Vec3& p) const {
@@ -233,9 +225,7 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   for (NodeId other : index_.within(origin, cfg_.descriptor.d_max, positionOf)) {
     if (other == wid) continue;
     const auto& adj = nodes_[wid.value].adjacent;
-    if (std::binary_search(adj.begin(), adj.end(), Edge{other},
-                           [](const Edge& a, const Edge& b) { return a.to < b.to; }))
-      continue;
+    if (std::binary_search(adj.begin(), adj.end(), Edge{other})) continue;
     if (sightLine(Dw, geometry_, origin, nodes_[other.value].position_W, cfg_.descriptor.height, cfg_.visibility) ==
         Sight::Clear) {
       addEdge(wid, other);
@@ -257,9 +247,8 @@ void TopoGraph::grow(Node& waypoint_ref, VisitReport& report) {
   }
   for (NodeId other : report.connected) {
     const Node& w2 = nodes_[wid.value];
-    OMNITOPO_ENSURES("GRAPH-12",
-                     sightLine(w2.descriptor.unpack(), geometry_, w2.position_W, nodes_[other.value].position_W,
-                               cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
+    OMNITOPO_ENSURES("GRAPH-12", sightLine(Dw, geometry_, w2.position_W, nodes_[other.value].position_W,
+                                           cfg_.descriptor.height, cfg_.visibility) == Sight::Clear);
     OMNITOPO_ENSURES("GRAPH-12", distance(w2.position_W, nodes_[other.value].position_W) < cfg_.descriptor.d_max);
   }
 #endif

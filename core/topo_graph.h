@@ -24,7 +24,7 @@ enum class NodeType { Waypoint, Frontier };
 /// from the ends' positions (GRAPH-2), so a visit that moves a node can leave no cost stale.
 struct Edge {
   NodeId to;
-  bool operator==(const Edge&) const = default;
+  auto operator<=>(const Edge&) const = default;  ///< by `to`: adjacency lists are sorted by it
 };
 
 /// A graph node. A waypoint holds its visit's descriptor packed; frontiers hold none.
@@ -108,9 +108,10 @@ class TopoGraph {
   Result<TargetCheck> checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const;
   /// True when a waypoint other than except sees p within d_max with a clear line (the redundancy filter).
   bool observedByWaypoints(const Vec3& p, NodeId except) const;
-  /// True when a live node lies within its spacing of p (spacingOf) and waypoint w's own descriptor does not show
-  /// it behind an obstacle (thin sight line from w BlockedByObstacle): the spacing filter of a visit (GRAPH-11).
-  bool crowdedFrom(NodeId w, const Vec3& p) const;
+  /// True when a live node lies within its spacing of p (spacingOf) and waypoint w's own descriptor Dw (its
+  /// packed one, unpacked) does not show it behind an obstacle (thin sight line from w BlockedByObstacle): the
+  /// spacing filter of a visit (GRAPH-11).
+  bool crowdedFrom(const Node& w, const Descriptor& Dw, const Vec3& p) const;
   /// How near a candidate may come to node n: min_node_spacing, or for a FRONTIER the larger of it and
   /// min_frontier_spacing (GRAPH-11).
   double spacingOf(const Node& n) const;
@@ -160,7 +161,6 @@ class TopoGraph {
   explicit TopoGraph(const GraphConfig& cfg);
   Status checkDescriptor(const Descriptor& D, const char* where) const;
   Status checkPosition(const Vec3& p, const char* where) const;
-  bool crowdedFrom(const Node& wn, const Descriptor& Dw, const Vec3& p) const;
   Node* live(NodeId id);
   NodeId newNode(NodeType type, const Vec3& p, NodeId parent);
   void addEdge(NodeId a, NodeId b);
