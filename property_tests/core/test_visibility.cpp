@@ -70,8 +70,10 @@ RC_GTEST_PROP(Visibility, outOfRangeBeyondDmaxOrHeight, ()) {
   const double r = 5.0 + *rc::gen::inRange(0, 3000) / 1000.0;
   VisibilityConfig cfg;
   cfg.rule = *rc::gen::element(SightRule::Window, SightRule::Corridor);
-  RC_ASSERT(sightLine(D, g, Vec3(1, 2, 1), Vec3(1 + r * std::cos(a), 2 + r * std::sin(a), 1), 0.6, cfg) ==
-            Sight::OutOfRange);
+  const Vec3 far(1 + r * std::cos(a), 2 + r * std::sin(a), 1);
+  // At r = d_max the target's rounded coordinates can put it a few ulp inside: that case is not beyond d_max.
+  RC_PRE(std::hypot(far.x() - 1, far.y() - 2) >= 5.0);
+  RC_ASSERT(sightLine(D, g, Vec3(1, 2, 1), far, 0.6, cfg) == Sight::OutOfRange);
   RC_ASSERT(sightLine(D, g, Vec3(1, 2, 1), Vec3(1.5, 2, 1.3), 0.6, cfg) == Sight::OutOfRange);
   RC_ASSERT(sightLine(D, g, Vec3(1, 2, 1), Vec3(1, 2, 1), 0.6, cfg) == Sight::Clear);
 }
