@@ -1,7 +1,9 @@
 // Packed descriptor properties (spec/core.md DESC-8): a waypoint's stored descriptor is its visit's descriptor
 // quantized down to 255 levels of d_max, empty sectors kept exact, and packing what it unpacks changes nothing.
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -16,20 +18,25 @@ using namespace omnitopo::testing;
 
 namespace {
 
-/// Entries from below the lowest level up to d_max, with runs of empty sectors.
+/// Entries from below the lowest level up to d_max, each repeated: mostly once, else 2-300 times, so that runs of
+/// one code take both run symbols and a run longer than the long one's 273 is split.
 rc::Gen<Descriptor> genStoredDescriptor() {
-  return rc::gen::mapcat(
-      rc::gen::pair(rc::gen::inRange(1, 400), rc::gen::element(0.01f, 1.0f, 5.0f, 7.5f, 1e4f)),
-      [](const std::pair<int, float>& nd) {
-        const float d_max = nd.second;
-        auto entry = rc::gen::weightedOneOf<float>({
-            {3, rc::gen::just(d_max)},
-            {5, rc::gen::map(rc::gen::inRange(1, 100001),
-                             [=](int v) { return d_max * static_cast<float>(v) / 100000.0f; })},
+  return rc::gen::mapcat(rc::gen::element(0.01f, 1.0f, 5.0f, 7.5f, 1e4f), [](float d_max) {
+    auto entry = rc::gen::weightedOneOf<float>({
+        {3, rc::gen::just(d_max)},
+        {5,
+         rc::gen::map(rc::gen::inRange(1, 100001), [=](int v) { return d_max * static_cast<float>(v) / 100000.0f; })},
+    });
+    auto times = rc::gen::weightedOneOf<int>({{4, rc::gen::just(1)}, {1, rc::gen::inRange(2, 301)}});
+    return rc::gen::map(
+        rc::gen::nonEmpty(rc::gen::container<std::vector<std::pair<float, int>>>(rc::gen::pair(entry, times))),
+        [=](const std::vector<std::pair<float, int>>& runs) {
+          std::vector<float> r;
+          for (const auto& [e, k] : runs) r.insert(r.end(), static_cast<std::size_t>(k), e);
+          r.resize(std::min<std::size_t>(r.size(), 1000));
+          return Descriptor::fromRanges(std::move(r), d_max).value();
         });
-        return rc::gen::map(rc::gen::container<std::vector<float>>(static_cast<std::size_t>(nd.first), entry),
-                            [=](std::vector<float> r) { return Descriptor::fromRanges(std::move(r), d_max).value(); });
-      });
+  });
 }
 
 }  // namespace
