@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ranges>
 
 #include "solvers/trajectory/optimiser.h"
 
@@ -186,12 +188,18 @@ TEST(SplineCost, gradientsAndJacobianMatchFiniteDifferences) {
       std::vector<double> xp = x, xm = x;
       xp[i] += 1e-6;
       xm[i] -= 1e-6;
-      const double fo = (cost.objective(xp.data(), nullptr) - cost.objective(xm.data(), nullptr)) / 2e-6;
-      const double fp = (cost.penalised(xp.data(), nullptr) - cost.penalised(xm.data(), nullptr)) / 2e-6;
-      RC_ASSERT(std::abs(fo - g[i]) <= 1e-4 * (1.0 + std::abs(g[i])));
-      RC_ASSERT(std::abs(fp - gp[i]) <= 1e-4 * (1.0 + std::abs(gp[i])));
       cost.constraintValues(xp.data(), cp.data(), nullptr);
       cost.constraintValues(xm.data(), cm.data(), nullptr);
+      // The costs are C1 but not C2 where a constraint crosses 0 (the penalty's hinge) or a clearance value
+      // crosses -1 (clearance_safe, the soft term's hinge): a central difference straddling one is off by
+      // O(step), so this coordinate's cost gradients are not compared there.
+      const bool straddles = std::ranges::any_of(std::views::iota(std::size_t{0}, m), [&](std::size_t r) {
+        return (cp[r] > 0.0) != (cm[r] > 0.0) || (cp[r] > -1.0) != (cm[r] > -1.0);
+      });
+      const double fo = (cost.objective(xp.data(), nullptr) - cost.objective(xm.data(), nullptr)) / 2e-6;
+      const double fp = (cost.penalised(xp.data(), nullptr) - cost.penalised(xm.data(), nullptr)) / 2e-6;
+      RC_ASSERT(straddles || std::abs(fo - g[i]) <= 1e-4 * (1.0 + std::abs(g[i])));
+      RC_ASSERT(straddles || std::abs(fp - gp[i]) <= 1e-4 * (1.0 + std::abs(gp[i])));
       for (std::size_t r = 0; r < m; ++r)
         RC_ASSERT(std::abs((cp[r] - cm[r]) / 2e-6 - jac[r * n + i]) <= 1e-4 * (1.0 + std::abs(jac[r * n + i])));
     }
