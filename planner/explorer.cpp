@@ -98,10 +98,10 @@ bool Explorer::onFinalLeg(double t) const {
 
 Vec3 Explorer::reachableByLocal(const Vec3& p_W) const {
   if (!cfg_.graph.bounds) return p_W;
-  // The local grid's usable window keeps faceMargin() inside the flight bounds, and the front end lets a
+  // The local grid's usable window keeps boundsMargin() inside the flight bounds, and the front end lets a
   // trajectory come to rest half a cell further in: a node nearer a face than that is flown to the nearest point
   // there (within reach_radius of it while the margin is less, so that it is still visited).
-  const double margin = cfg_.local.grid.faceMargin() + 0.5 * cfg_.local.grid.resolution;
+  const double margin = cfg_.local.grid.boundsMargin() + 0.5 * cfg_.local.grid.resolution;
   const Vec3 lo = cfg_.graph.bounds->min + Vec3::Constant(margin);
   const Vec3 hi = cfg_.graph.bounds->max - Vec3::Constant(margin);
   Vec3 q = p_W;

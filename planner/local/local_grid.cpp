@@ -90,9 +90,12 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   // Aligned to the resolution so that the cells do not shift with sub-cell motion of the vehicle.
   Vec3 lo = ((c - half) / r).array().floor().matrix() * r;
   Vec3 hi = lo + 2.0 * half;
+  // Beyond a face of the bounds the grid reaches faceMargin(), so that what lies just outside the bounds is seen
+  // and the usable window can come within boundsMargin() of the face.
+  const double margin = cfg_.faceMargin();
   if (bounds_W) {
-    lo = lo.cwiseMax(bounds_W->min());
-    hi = hi.cwiseMin(bounds_W->max());
+    lo = lo.cwiseMax(bounds_W->min() - Vec3::Constant(margin));
+    hi = hi.cwiseMin(bounds_W->max() + Vec3::Constant(margin));
   }
   origin_ = lo;
   nx_ = std::clamp(static_cast<int>(std::ceil((hi.x() - lo.x()) / r - 1e-9)), 1, cap_xy_);
@@ -100,8 +103,10 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   nz_ = std::clamp(static_cast<int>(std::ceil((hi.z() - lo.z()) / r - 1e-9)), 1, cap_z_);
   // The usable window keeps one radius plus a cell from the grid's faces: an obstacle just outside the grid is
   // then never nearer than the certificate can see.
-  const double margin = cfg_.faceMargin();
   window_ = Eigen::AlignedBox3d(lo + Vec3::Constant(margin), hi - Vec3::Constant(margin));
+  if (bounds_W)
+    window_ = window_.intersection(Eigen::AlignedBox3d(bounds_W->min() + Vec3::Constant(cfg_.boundsMargin()),
+                                                       bounds_W->max() - Vec3::Constant(cfg_.boundsMargin())));
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
   std::fill(cells_.begin(), cells_.begin() + cells, 0);
   std::fill(blocks_.begin(), blocks_.end(), 0);
@@ -180,6 +185,10 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
 #ifdef OMNITOPO_CHECKED
   checkInvariants();
 #endif
+  OMNITOPO_ENSURES("LOCAL-1", !bounds_W || window_.isEmpty() ||
+                                  Eigen::AlignedBox3d(bounds_W->min() + Vec3::Constant(cfg_.boundsMargin() - 1e-9),
+                                                      bounds_W->max() - Vec3::Constant(cfg_.boundsMargin() - 1e-9))
+                                      .contains(window_));
   return Ok{};
 }
 
@@ -323,6 +332,11 @@ std::optional<Vec3> LocalGrid::nearestOccupiedBruteForce(const Vec3& p_W) const 
 void LocalGrid::checkInvariants() const {
   OMNITOPO_INVARIANT("LOCAL-1", nx_ >= 1 && ny_ >= 1 && nz_ >= 1 && nx_ <= cap_xy_ && ny_ <= cap_xy_ && nz_ <= cap_z_);
   OMNITOPO_INVARIANT("LOCAL-1", cells_.size() == static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_);
+  const Vec3 in(Vec3::Constant(cfg_.faceMargin() - 1e-9));
+  OMNITOPO_INVARIANT(
+      "LOCAL-1",
+      window_.isEmpty() ||
+          Eigen::AlignedBox3d(origin_ + in, origin_ + cfg_.resolution * Vec3(nx_, ny_, nz_) - in).contains(window_));
   std::size_t occupied_cells = 0;
   for (int k = 0; k < nz_; ++k)
     for (int j = 0; j < ny_; ++j)

@@ -35,6 +35,8 @@ struct LocalGridConfig {
   double near_support_m2 = 1.0;  ///< and at range r from the body at least near_support_m2 / r² of them (0: off)
   /// The usable window keeps this far from the grid's faces: one radius and one cell, metres.
   double faceMargin() const { return vehicle_radius + resolution; }
+  /// And this far inside the flight bounds' faces, beyond which the grid reaches faceMargin(): half a cell, metres.
+  double boundsMargin() const { return 0.5 * resolution; }
   /// Names the bad field.
   Status validate() const;
 };
@@ -55,7 +57,8 @@ class LocalGrid : public trajopt::ClearanceField {
   static Result<LocalGrid> create(const LocalGridConfig& cfg);
 
   /// Rebuild from this frame only: the window is centred on the body (aligned to the resolution), clipped to
-  /// bounds_W when given (the flight volume). Error when the pose is not finite or the body is outside bounds_W.
+  /// bounds_W grown by faceMargin() when given (the flight volume), and the usable window to bounds_W shrunk by
+  /// boundsMargin(). Error when the pose is not finite or the body is outside bounds_W.
   Status build(const Frame& frame, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
 
   /// The window of the last build (world frame, metres).

@@ -93,10 +93,11 @@ TEST(FrontEnd, joinsTheGuideFromTheVehicle) {
 
 namespace {
 
-// A grid over flight bounds 20 x 20 x 2 m (the window is 1.5 m high there: 0.25 m in from every bound).
+// A grid over flight bounds 20 x 20 x 1.6 m from 0.2 m up (the window is 1.5 m high there: it keeps half a cell
+// from every bound).
 LocalGrid gridInBounds(const Vec3& body, const std::vector<Vec3>& points_W = {}) {
   LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
-  EXPECT_TRUE(grid.build(scene::frameAt(body, points_W), Eigen::AlignedBox3d(Vec3::Zero(), Vec3(20, 20, 2))).ok());
+  EXPECT_TRUE(grid.build(scene::frameAt(body, points_W), Eigen::AlignedBox3d(Vec3(0, 0, 0.2), Vec3(20, 20, 1.8))).ok());
   return grid;
 }
 

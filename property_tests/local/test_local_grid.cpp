@@ -171,6 +171,28 @@ TEST(LocalGrid, windowIsClippedToTheFlightBounds) {
 }
 
 // spec: LOCAL-1
+TEST(LocalGrid, windowReachesHalfACellFromTheFlightBoundsAndSeesBeyondThem) {
+  // A body 0.2 m from the west face, as a brake along it can leave it: inside the usable window, which stops
+  // boundsMargin() from the bounds, and a wall 0.12 m beyond the face is seen from there.
+  LocalGrid grid = makeGrid(6.0, 3.0);
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(10, 10, 2.5));
+  const Vec3 body(0.2, 5.0, 1.25);
+  ASSERT_TRUE(grid.build(scene::frameAt(body, {}), bounds).ok());
+  EXPECT_TRUE(grid.inside(body));
+  EXPECT_NEAR(grid.window().min().x(), 0.05, 1e-9);
+  EXPECT_NEAR(grid.window().min().z(), 0.05, 1e-9);
+  EXPECT_NEAR(grid.window().max().z(), 2.45, 1e-9);
+  EXPECT_FALSE(grid.inside(Vec3(0.04, 5.0, 1.25)));
+  EXPECT_GT(grid.clearanceBound(body), 0.4);
+  std::vector<Vec3> wall;
+  scene::addWallX(wall, -0.12, 4.0, 6.0, 0.75, 1.75);
+  ASSERT_TRUE(grid.build(scene::frameAt(body, wall), bounds).ok());
+  EXPECT_TRUE(grid.inside(body));
+  EXPECT_LT(grid.clearanceBound(body), 0.33);
+  EXPECT_FALSE(grid.free(Vec3(0.1, 5.0, 1.25)));
+}
+
+// spec: LOCAL-1
 TEST(LocalGrid, badPointsAreCountedNotUsed) {
   LocalGrid grid = makeGrid();
   Frame f = scene::frameAt(Vec3::Zero(), {Vec3(0.5, 0, 0), Vec3(40, 0, 0)});

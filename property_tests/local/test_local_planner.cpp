@@ -198,9 +198,9 @@ TEST(LocalPlanner, staysInsideTheFlightBounds) {
 
 // spec: LOCAL-6
 TEST(LocalPlanner, levelFlightInALowWindowReachesTheTarget) {
-  // Flight bounds 2 m high: the window is 1.5 m high, less than twice window_edge_m.
+  // Flight bounds 1.6 m high: the window is 1.5 m high, less than twice window_edge_m.
   LocalPlanner lp = makePlanner(trajopt::Backend::NLopt);
-  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0), Vec3(20, 20, 2));
+  const Eigen::AlignedBox3d bounds(Vec3(0, 0, 0.2), Vec3(20, 20, 1.8));
   const VehicleState s{0.0, Vec3(10, 10, 1), Vec3::Zero(), Vec3::Zero()};
   const LocalPlan p = lp.plan(scene::frameAt(s.p, {}), s, {s.p, Vec3(11.5, 10, 1)}, true, bounds).value();
   EXPECT_TRUE(p.certificate.ok);

@@ -109,8 +109,8 @@ TEST(Explorer, aWayBlockedAtTheTargetIsAVisitWhereTheVehicleStops) {
 
 // spec: EXPL-6
 TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
-  // The frontier furthest north lies 0.1 m inside the flight bounds' north face, nearer to it than the local
-  // grid's usable window reaches (0.25 m), and the way to it from the frontier visited before runs along that face
+  // The frontier furthest north lies 0.02 m inside the flight bounds' north face, nearer to it than the local
+  // grid's usable window reaches (0.05 m), and the way to it from the frontier visited before runs along that face
   // and a little outward. Guided to the nearest point the local planner can reach (within reach_radius of the
   // frontier) the vehicle visits it; guided to the frontier itself it would stand at the window's face with no
   // way ahead until its attempts ran out.
@@ -129,7 +129,7 @@ TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
       }
   }
   ASSERT_TRUE(north.valid());
-  cfg.graph.bounds = Box{Vec3(-6, -6, -1), Vec3(6, north_W.y() + 0.1, 1)};
+  cfg.graph.bounds = Box{Vec3(-6, -6, -1), Vec3(6, north_W.y() + 0.02, 1)};
   Explorer ex = Explorer::create(cfg, noClock).value();
   ASSERT_TRUE(ex.step(frameAt(0.0, Vec3::Zero(), std::nullopt)).ok());
   ASSERT_EQ(ex.graph().find(north)->position_W, north_W);
