@@ -8,6 +8,7 @@ add_library(omnitopo_planner STATIC
   global_planner.cpp
   guide_progress.cpp
   graph_search.cpp
+  path_shortcut.cpp
 )
 target_link_libraries(omnitopo_planner PUBLIC omnitopo_core omnitopo_atsp omnitopo_trajectory omnitopo_local)
 omnitopo_add_subdirectories()

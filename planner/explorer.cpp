@@ -5,6 +5,7 @@
 
 #include "core/segment.h"
 #include "planner/guide_progress.h"
+#include "planner/path_shortcut.h"
 
 namespace omnitopo::planner {
 
@@ -15,6 +16,7 @@ ExplorerConfig ExplorerConfig::paperLiteral() {
   c.correction_visits = false;
   c.blocked_confirmations = 0;
   c.visit_clearance = 0.0;
+  c.fly_through_nodes = false;
   return c;
 }
 
@@ -43,6 +45,10 @@ Status ExplorerConfig::validate() const {
   if (visit_wait_frames < 0) return Error{"must be ≥ 0", "explorer.visit_wait_frames"};
   if (!(std::isfinite(visit_clearance) && visit_clearance >= 0.0 && visit_clearance < graph.descriptor.d_max))
     return Error{"must be finite, ≥ 0 and below d_max", "explorer.visit_clearance"};
+  if (fly_through_nodes &&
+      !(graph.visibility.rule == SightRule::Corridor && graph.visibility.corridor_half_width > blocked_half_width))
+    return Error{"needs the Corridor sight rule with graph.visibility.corridor_half_width above blocked_half_width",
+                 "explorer.fly_through_nodes"};
   if (local_motion == LocalMotion::Optimised) return local.validate();
   return Ok{};
 }
@@ -364,6 +370,21 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
       } else if (points.size() == 1) {
         nodes[0] = id;  // the vehicle stands on the path's first node
       }
+    }
+    if (cfg_.fly_through_nodes) {
+      // A point between samples step apart is within step / 2 of one whose corridor disc is free: half the
+      // room the corridor leaves beyond the body is left.
+      const double step = cfg_.graph.visibility.corridor_half_width - cfg_.blocked_half_width;
+      const std::vector<std::size_t> stops = flownStops(graph_, points, nodes, blocked_edges_, step);
+      stats_.nodes_flown_through += points.size() - stops.size();
+      std::vector<Vec3> stop_points;
+      std::vector<NodeId> stop_nodes;
+      for (std::size_t k : stops) {
+        stop_points.push_back(points[k]);
+        stop_nodes.push_back(nodes[k]);
+      }
+      points = std::move(stop_points);
+      nodes = std::move(stop_nodes);
     }
     plan_origin_ = nodes[0];
     auto local = Trajectory::restToRest(points, prefix.endTime(), cfg_.v_max, cfg_.a_max);

@@ -1,7 +1,7 @@
 #pragma once
 // The topological explorer (paper III-IV): per frame a descriptor; at the target frontier a visit that grows
 // the graph; on the way node correction; global target selection; a rest-to-rest trajectory along the node
-// path. Spec: EXPL-1 .. EXPL-5.
+// path. Spec: EXPL-1 .. EXPL-7.
 
 #include <cstdint>
 #include <functional>
@@ -54,6 +54,10 @@ struct ExplorerConfig {
   /// steps away from them by the shortfall of the nearest and visits there (0: never). A waypoint beside a wall
   /// has most sight corridors of its visit blocked, and its frontiers are lost (tunnel seed 3, darpa_tunnel seed 3).
   double visit_clearance = 0.5;
+  /// The follower flies straight through a waypoint whose descriptor saw the line past it free, and stops only
+  /// where it did not (EXPL-7; false: at every node of the path). Stopping at each node of a straight tunnel
+  /// made half the follower's flight time acceleration and braking.
+  bool fly_through_nodes = true;
   LocalMotion local_motion = LocalMotion::Optimised;  ///< the certified local planner; Follower: the reference
   LocalPlannerConfig local;  ///< its v_max and a_max are this config's (set by Explorer::create)
 
@@ -75,15 +79,16 @@ struct ExplorerStats {
   std::size_t unreachable_removed = 0;
   std::size_t blocked_stops = 0;
   std::size_t blocked_edges = 0;
-  std::size_t blocked_visits = 0;      ///< blocks at the target: visited where the vehicle came to rest
-  std::size_t local_plans = 0;         ///< local planner calls (optimised motion)
-  std::size_t local_replans = 0;       ///< of which optimised anew (not the kept plan)
-  std::size_t optimiser_failures = 0;  ///< calls where no optimised trajectory passed the certificate
-  std::size_t fallback_follower = 0;   ///< of which flew the follower fallback
-  std::size_t fallback_stop = 0;       ///< of which stopped
-  std::size_t fallback_escape = 0;     ///< of which left the inflated obstacle the vehicle stood in
-  std::size_t rrt_uses = 0;            ///< calls whose front end needed RRT-Connect
-  double certified_max_speed = 0.0;    ///< over the certificates of the trajectories flown
+  std::size_t blocked_visits = 0;       ///< blocks at the target: visited where the vehicle came to rest
+  std::size_t nodes_flown_through = 0;  ///< path nodes the follower did not stop at (EXPL-7)
+  std::size_t local_plans = 0;          ///< local planner calls (optimised motion)
+  std::size_t local_replans = 0;        ///< of which optimised anew (not the kept plan)
+  std::size_t optimiser_failures = 0;   ///< calls where no optimised trajectory passed the certificate
+  std::size_t fallback_follower = 0;    ///< of which flew the follower fallback
+  std::size_t fallback_stop = 0;        ///< of which stopped
+  std::size_t fallback_escape = 0;      ///< of which left the inflated obstacle the vehicle stood in
+  std::size_t rrt_uses = 0;             ///< calls whose front end needed RRT-Connect
+  double certified_max_speed = 0.0;     ///< over the certificates of the trajectories flown
   double certified_max_acc = 0.0;
   double certified_min_clearance_m = std::numeric_limits<double>::infinity();
 };

@@ -164,6 +164,7 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
              .field("correction_range", ex.correction_range)
              .field("correction_confirmations", ex.correction_confirmations)
              .field("correction_visits", ex.correction_visits)
+             .field("fly_through_nodes", ex.fly_through_nodes)
              .field("blocked_lookahead", ex.blocked_lookahead)
              .field("blocked_half_width", ex.blocked_half_width)
              .field("blocked_height", ex.blocked_height)

@@ -79,7 +79,8 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
                 {"atsp_calls", st.atsp_calls},
                 {"blocked_stops", st.blocked_stops},
                 {"blocked_edges", st.blocked_edges},
-                {"blocked_visits", st.blocked_visits}};
+                {"blocked_visits", st.blocked_visits},
+                {"nodes_flown_through", st.nodes_flown_through}};
   const bool optimised = explorer.config().local_motion == planner::LocalMotion::Optimised;
   j["trajectory"]["local_motion"] = optimised ? "optimised" : "follower";
   if (optimised) {

@@ -1,0 +1,48 @@
+#include "planner/path_shortcut.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/contract.h"
+
+namespace omnitopo::planner {
+
+bool seesLineFree(const TopoGraph& graph, const Node& w, const Vec3& a, const Vec3& b, double step_m) {
+  OMNITOPO_EXPECTS("EXPL-7", w.type == NodeType::Waypoint && step_m > 0.0);
+  const GraphConfig& cfg = graph.config();
+  const Descriptor D = w.descriptor.unpack();
+  const double reach = cfg.visibility.corridor_half_width;
+  const auto samples = static_cast<int>(std::ceil((b - a).norm() / step_m));
+  for (int k = 0; k <= samples; ++k) {
+    const Vec3 p = samples == 0 ? a : a + (b - a) * (static_cast<double>(k) / samples);
+    // The corridor to p covers a disc of its half-width around p only when it runs that far past p.
+    Vec3 out = p - w.position_W;
+    out.z() = 0.0;
+    const double r = out.norm();
+    const Vec3 q = r > 1e-9 ? Vec3(p + out * (reach / r)) : p;
+    if (sightLine(D, graph.geometry(), w.position_W, q, cfg.descriptor.height, cfg.visibility) != Sight::Clear)
+      return false;
+  }
+  return true;
+}
+
+std::vector<std::size_t> flownStops(const TopoGraph& graph, const std::vector<Vec3>& points,
+                                    const std::vector<NodeId>& nodes, const EdgeSet& blocked, double step_m) {
+  OMNITOPO_EXPECTS("EXPL-7", !points.empty() && points.size() == nodes.size() && step_m > 0.0);
+  std::vector<std::size_t> stops{0};
+  for (std::size_t j = 1; j + 1 < points.size(); ++j) {
+    const std::size_t from = stops.back();
+    const Node* w = graph.find(nodes[j]);
+    const bool through = w && w->type == NodeType::Waypoint &&
+                         !(nodes[from].valid() && blocked.contains(nodes[from], nodes[j + 1])) &&
+                         seesLineFree(graph, *w, points[from], points[j + 1], step_m);
+    if (!through) stops.push_back(j);
+  }
+  if (points.size() > 1) stops.push_back(points.size() - 1);
+  OMNITOPO_ENSURES("EXPL-7", stops.front() == 0 && stops.back() == points.size() - 1 &&
+                                 std::is_sorted(stops.begin(), stops.end()) &&
+                                 std::adjacent_find(stops.begin(), stops.end()) == stops.end());
+  return stops;
+}
+
+}  // namespace omnitopo::planner
