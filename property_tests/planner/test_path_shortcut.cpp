@@ -60,15 +60,18 @@ PathInScene visitAlong(const Scene& scene, const std::vector<Vec3>& waypoints, c
 // spec: EXPL-7
 RC_GTEST_PROP(PathShortcut, everyLegFlownPastANodeKeepsTheBodyClearOfTheScene, ()) {
   Scene scene;
-  const int discs = *rc::gen::inRange(1, 10);
+  const int discs = *rc::gen::inRange(4, 24);
   for (int k = 0; k < discs; ++k)
     scene.discs.push_back(
         {*rc::gen::inRange(-60, 61) / 10.0, *rc::gen::inRange(-60, 61) / 10.0, *rc::gen::inRange(5, 12) / 10.0});
   auto free = [&](const Vec3& p) { return clearanceOf(scene, p, p) > 0.3; };
   // A walk of waypoints in free space, each leg a short step that itself keeps clear (a graph edge would).
-  std::vector<Vec3> walk{Vec3(*rc::gen::inRange(-60, 61) / 10.0, *rc::gen::inRange(-60, 61) / 10.0, 0.0)};
-  RC_PRE(free(walk[0]));
-  const int n = *rc::gen::inRange(2, 12);
+  std::vector<Vec3> walk;
+  for (int tries = 0; tries < 20 && walk.empty(); ++tries)
+    if (const Vec3 p(*rc::gen::inRange(-60, 61) / 10.0, *rc::gen::inRange(-60, 61) / 10.0, 0.0); free(p))
+      walk.push_back(p);
+  RC_PRE(!walk.empty());
+  const int n = *rc::gen::inRange(2, 16);
   for (int k = 0; k < n; ++k) {
     const double heading = *rc::gen::inRange(0, 360) * M_PI / 180.0, step = *rc::gen::inRange(5, 30) / 10.0;
     const Vec3 next = walk.back() + step * Vec3(std::cos(heading), std::sin(heading), 0.0);
