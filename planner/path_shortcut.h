@@ -14,16 +14,12 @@ namespace omnitopo::planner {
 /// The indices of points (a path from points[0], the vehicle's start, through nodes[k] at points[k]) that the
 /// follower stops at: 0, the last and every point it cannot fly through. Point j (0 < j < last) is flown
 /// through when nodes[j] is a waypoint, the line from the last stop to points[j + 1] is not in `blocked` (a leg
-/// found blocked in flight is flown along its nodes next time), and seesLineFree holds for that line with the
-/// waypoints among the nodes from the last stop to j + 1. nodes[0] may be invalid (the start is no node).
-/// step_m > 0, points.size() == nodes.size() ≥ 1.
+/// found blocked in flight is flown along its nodes next time), and every sample of that line, at most step_m
+/// apart, is seen free by one of the waypoints among the nodes from the last stop to j + 1: its descriptor sees
+/// a clear corridor (the graph's visibility config) to the sample extended by the corridor's half-width away
+/// from the waypoint. Each waypoint's descriptor is unpacked once. nodes[0] may be invalid (the start is no
+/// node). step_m > 0, points.size() == nodes.size() ≥ 1.
 std::vector<std::size_t> flownStops(const TopoGraph& graph, const std::vector<Vec3>& points,
                                     const std::vector<NodeId>& nodes, const EdgeSet& blocked, double step_m);
-
-/// Whether every sample of the line from a to b, at most step_m apart, is seen free by one of the waypoints
-/// `seers`: its descriptor sees a clear corridor (the graph's visibility config) to the sample extended by the
-/// corridor's half-width away from the waypoint.
-bool seesLineFree(const TopoGraph& graph, const std::vector<const Node*>& seers, const Vec3& a, const Vec3& b,
-                  double step_m);
 
 }  // namespace omnitopo::planner
