@@ -20,7 +20,7 @@ option(OMNITOPO_TESTS "Build the property and example tests" ON)
 option(OMNITOPO_BENCH "Build the Google Benchmark binaries" ON)
 # Fuzz targets need clang (libFuzzer + ASan + UBSan): configure a separate build with CXX=clang++.
 option(OMNITOPO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
-set(OMNITOPO_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (worlds, tsplib)")
+set(OMNITOPO_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "The data folder (worlds, tsplib): the repository's data/")
 
 if(NOT OMNITOPO_CONTRACTS MATCHES "^(abort|report)$")
   message(FATAL_ERROR "OMNITOPO_CONTRACTS must be abort or report, not '${OMNITOPO_CONTRACTS}'")
@@ -45,7 +45,7 @@ if(OMNITOPO_FUZZ)
 endif()
 
 add_subdirectory(core)
-foreach(dir solvers planner harness)
+foreach(dir solvers planner sim baselines harness app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

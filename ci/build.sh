@@ -3,13 +3,13 @@
 #   checked  invariants checked after every mutation, warnings are errors (the tests' build; default build/checked)
 #   release  optimised, no invariant checks, no tests (the main job and the benchmarks; default build/release)
 #   fuzz     clang with libFuzzer + ASan + UBSan, invariants checked (the fuzz targets; default build/fuzz)
-# Environment: OMNITOPO_SHARED_DIR (default: ../shared beside the repository), JOBS (default 2).
+# Environment: OMNITOPO_DATA_DIR (default: the repository's data/), JOBS (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 flavour="${1:-}"
 dir="${2:-build/${flavour}}"
-shared="${OMNITOPO_SHARED_DIR:-$(pwd)/../shared}"
+data="${OMNITOPO_DATA_DIR:-$(pwd)/data}"
 jobs="${JOBS:-2}"
 
 case "$flavour" in
@@ -22,10 +22,10 @@ case "$flavour" in
     ;;
 esac
 
-echo "build: ${flavour} in ${dir} (shared: ${shared})"
+echo "build: ${flavour} in ${dir} (data: ${data})"
 mkdir -p "$dir"
 # Quiet when it works, the whole log when it does not.
-cmake -S . -B "$dir" "${args[@]}" -DOMNITOPO_SHARED_DIR="$shared" >"$dir/configure.log" 2>&1 || {
+cmake -S . -B "$dir" "${args[@]}" -DOMNITOPO_DATA_DIR="$data" >"$dir/configure.log" 2>&1 || {
   cat "$dir/configure.log" >&2
   exit 1
 }

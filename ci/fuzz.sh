@@ -3,7 +3,7 @@
 # fuzz_* target for a bounded time, each from a copy of its committed corpus (fuzz/<name>/corpus) in a
 # temporary folder, so the committed corpus never changes. Any crash, sanitizer report, leak or timeout fails.
 # Environment: FUZZ_SECONDS per target (default 60), FUZZ_PARALLEL targets at once (default 2),
-#              OMNITOPO_SHARED_DIR, JOBS (see ci/build.sh).
+#              OMNITOPO_DATA_DIR, JOBS (see ci/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -13,7 +13,7 @@ PACKAGES=(
   libompl-dev libnlopt-cxx-dev coinor-libipopt-dev
   # tests and benchmarks
   librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev
-  # harness: world files, JSON output, command line, figures (and a font for their text)
+  # simulator and application: world files, JSON output, command line, figures (and a font for their text)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcairo2-dev fonts-dejavu-core
   # fuzzing (libFuzzer, ASan, UBSan) and the format and lint checks
   clang libclang-rt-14-dev clang-format clang-tidy

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test: installs the Debian packages, builds the checked flavour (invariants after every mutation,
 # warnings are errors) in build/checked, runs ctest -j2, then the spec traceability check.
-# Environment: OMNITOPO_SHARED_DIR (default: ../shared beside the repository), JOBS (default 2).
+# Environment: OMNITOPO_DATA_DIR (default: the repository's data/), JOBS (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

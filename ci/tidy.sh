@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # clang-tidy (ci/.clang-tidy) over core/*.cpp with the checked build's compile_commands.json; headers under
 # core/ are checked through them. Any warning fails. Configures build/checked first if it is not there.
-# Environment: OMNITOPO_SHARED_DIR (see ci/build.sh), JOBS (default 2).
+# Environment: OMNITOPO_DATA_DIR (see ci/build.sh), JOBS (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,7 +9,7 @@ db=build/checked
 if [[ ! -f "$db/compile_commands.json" ]]; then
   mkdir -p "$db"
   cmake -S . -B "$db" -DOMNITOPO_CHECKED=ON -DOMNITOPO_WERROR=ON \
-    -DOMNITOPO_SHARED_DIR="${OMNITOPO_SHARED_DIR:-$(pwd)/../shared}" >"$db/configure.log"
+    -DOMNITOPO_DATA_DIR="${OMNITOPO_DATA_DIR:-$(pwd)/data}" >"$db/configure.log"
 fi
 files=(core/*.cpp)
 echo "tidy: ${#files[@]} files in core/ with ${db}/compile_commands.json"

@@ -2,6 +2,6 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
-# The shared/ folder (worlds, tsplib) as the tests see it.
-add_compile_definitions(OMNITOPO_SHARED_DIR="${OMNITOPO_SHARED_DIR}")
+# The data folder (worlds, tsplib) as the tests see it.
+add_compile_definitions(OMNITOPO_DATA_DIR="${OMNITOPO_DATA_DIR}")
 omnitopo_add_subdirectories()

@@ -1,4 +1,4 @@
-// bench_atsp: for every file in ../shared/tsplib, n, optimum, exact (time, proven or gap) and heuristic
+// bench_atsp: for every file in data/tsplib, n, optimum, exact (time, proven or gap) and heuristic
 // (optimum hits, worst gap, median wall and CPU time over seeds 1-5; hits and worst gap over seeds 1-20); then random
 // instances (heuristic and solve() median times). Prints markdown tables; asserts nothing. Usage: bench_atsp
 // [--exact-time-limit SECONDS (default 10)]
@@ -13,7 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "harness/tsplib/tsplib.h"
+#include "app/tsplib/tsplib.h"
 #include "solvers/atsp/solve.h"
 
 using namespace omnitopo;
@@ -53,14 +53,14 @@ atsp::CostMatrix randomMatrix(std::size_t n, std::uint64_t seed) {
 
 int main(int argc, char** argv) {
   double exact_limit_s = 10.0;
-  CLI::App app{"bench_atsp: the ATSP solvers on ../shared/tsplib and on random instances"};
+  CLI::App app{"bench_atsp: the ATSP solvers on data/tsplib and on random instances"};
   app.add_option("--exact-time-limit", exact_limit_s, "exact solver's time limit per instance, seconds")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   const std::map<std::string, atsp::Cost> optimum{{"br17", 39},   {"ftv33", 1286}, {"ftv38", 1530}, {"ftv47", 1776},
                                                   {"ft53", 6905}, {"ftv55", 1608}, {"ftv64", 1839}, {"kro124p", 36230}};
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(OMNITOPO_SHARED_DIR) + "/tsplib"))
+  for (const auto& e : std::filesystem::directory_iterator(std::string(OMNITOPO_DATA_DIR) + "/tsplib"))
     if (e.path().extension() == ".atsp") files.push_back(e.path());
   std::sort(files.begin(), files.end(), [&](const auto& a, const auto& b) {  // by size, as TSPLIB lists them
     const auto sa = std::filesystem::file_size(a), sb = std::filesystem::file_size(b);

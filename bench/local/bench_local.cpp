@@ -1,5 +1,5 @@
 // bench_local: the local planner per call on realistic frames (DepthSensor, noise on, on the built-in forest and
-// tunnel and on the shared darpa_tunnel), both backends. Prints figures; asserts nothing. Release flavour.
+// tunnel and on the data folder's darpa_tunnel), both backends. Prints figures; asserts nothing. Release flavour.
 //   BM_Plan/<world>/<backend>    one LocalPlanner::plan per problem, every call a new goal (no fast path): a
 //                                start in free space, a guide of two legs clear in the ground truth (like graph
 //                                edges), at rest or at 1 m/s along the first leg
@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "harness/sim/coverage.h"
-#include "harness/sim/sensor.h"
-#include "harness/sim/world_source.h"
 #include "planner/local/local_planner.h"
+#include "sim/coverage.h"
+#include "sim/sensor.h"
+#include "sim/world_source.h"
 
 namespace {
 
@@ -60,12 +60,12 @@ const Scene& scene(const std::string& name) {
   static std::map<std::string, Scene> scenes;
   auto it = scenes.find(name);
   if (it != scenes.end()) return it->second;
-  // A name ending in .yaml is a world of the shared folder: $OMNITOPO_SHARED_DIR when set and not empty, else
+  // A name ending in .yaml is a world of the data folder: $OMNITOPO_DATA_DIR when set and not empty, else
   // the one this build was configured with (as `omnitopo bench` takes it).
-  const char* env = std::getenv("OMNITOPO_SHARED_DIR");
-  const std::string shared = env && *env ? env : OMNITOPO_SHARED_DIR;
+  const char* env = std::getenv("OMNITOPO_DATA_DIR");
+  const std::string data = env && *env ? env : OMNITOPO_DATA_DIR;
   const std::string source =
-      name.size() > 5 && name.substr(name.size() - 5) == ".yaml" ? shared + "/worlds/" + name : name;
+      name.size() > 5 && name.substr(name.size() - 5) == ".yaml" ? data + "/worlds/" + name : name;
   sim::World world = sim::makeWorld(source, 1).value();
   sim::GroundTruth truth = sim::GroundTruth::build(world).value();
   Scene s{std::move(world), std::move(truth), {}};

@@ -1,9 +1,9 @@
 // Simulator figures: ground truth build, ray casting, one sensor frame, one coverage update (tunnel, 0.1 m).
 #include <benchmark/benchmark.h>
 
-#include "harness/sim/builtin_worlds.h"
-#include "harness/sim/coverage.h"
-#include "harness/sim/sensor.h"
+#include "sim/builtin_worlds.h"
+#include "sim/coverage.h"
+#include "sim/sensor.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -1,4 +1,4 @@
-# Tests of harness/sim: loaders, ground truth, sensor, coverage, vehicle, built-in worlds.
+# Tests of sim: loaders, ground truth, sensor, coverage, vehicle, built-in worlds.
 add_executable(sim_tests
   builtin_worlds_test.cpp
   coverage_test.cpp

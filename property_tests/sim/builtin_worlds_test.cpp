@@ -1,13 +1,13 @@
-// Tests of harness/sim/builtin_worlds.h: determinism by seed, free start, connected corridors.
+// Tests of sim/builtin_worlds.h: determinism by seed, free start, connected corridors.
 
 #include <chrono>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/builtin_worlds.h"
-#include "harness/sim/coverage.h"
-#include "harness/sim/world_source.h"
+#include "sim/builtin_worlds.h"
+#include "sim/coverage.h"
+#include "sim/world_source.h"
 
 namespace omnitopo::sim {
 namespace {
@@ -51,7 +51,7 @@ TEST(SimBuiltinWorlds, namesAndDescriptions) {
   EXPECT_EQ(names, (std::vector<std::string>{"corridor", "forest", "tunnel"}));
   for (const std::string& n : names) EXPECT_FALSE(builtinWorldDescription(n).empty());
   EXPECT_EQ(makeWorld("corridor", 1).value().name, "corridor");
-  EXPECT_EQ(makeWorld(std::string(OMNITOPO_SHARED_DIR) + "/worlds/maze_6x6.yaml", 1).value().name, "maze_6x6");
+  EXPECT_EQ(makeWorld(std::string(OMNITOPO_DATA_DIR) + "/worlds/maze_6x6.yaml", 1).value().name, "maze_6x6");
   EXPECT_FALSE(makeWorld("/nonexistent/w.yaml", 1).ok());
   const Result<World> bad = makeWorld("moon", 1);
   ASSERT_FALSE(bad.ok());

@@ -1,13 +1,13 @@
-// Tests of harness/sim/coverage.h: reachable volume by flood fill, coverage from a sensor sweep.
+// Tests of sim/coverage.h: reachable volume by flood fill, coverage from a sensor sweep.
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/builtin_worlds.h"
-#include "harness/sim/coverage.h"
-#include "harness/sim/sensor.h"
-#include "harness/sim/vehicle.h"
 #include "property_tests/sim/test_util.h"
+#include "sim/builtin_worlds.h"
+#include "sim/coverage.h"
+#include "sim/sensor.h"
+#include "sim/vehicle.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -1,5 +1,5 @@
-// Tests of harness/sim/ground_truth.h: fast code against simple code (ray casting against a fine-step marcher,
-// the distance field and the sphere test against brute force), and rasterisation of the shared worlds.
+// Tests of sim/ground_truth.h: fast code against simple code (ray casting against a fine-step marcher,
+// the distance field and the sphere test against brute force), and rasterisation of the data folder's worlds.
 
 #include <chrono>
 
@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/coverage.h"
-#include "harness/sim/ground_truth.h"
-#include "harness/sim/world_yaml.h"
 #include "property_tests/sim/test_util.h"
+#include "sim/coverage.h"
+#include "sim/ground_truth.h"
+#include "sim/world_yaml.h"
 
 namespace omnitopo::sim {
 namespace {
@@ -161,10 +161,10 @@ TEST(SimGroundTruth, primitivesRasteriseWhereTheyAre) {
 }
 
 // spec: SIM-1
-TEST(SimGroundTruth, sharedWorldsBuildAndStartIsFree) {
+TEST(SimGroundTruth, dataWorldsBuildAndStartIsFree) {
   for (const char* f : {"darpa_tunnel.yaml", "pillar.yaml", "cmu_forest_50.yaml", "maze_6x6.yaml", "rooms.yaml"}) {
     SCOPED_TRACE(f);
-    const World w = loadWorld(test::sharedWorld(f)).value();
+    const World w = loadWorld(test::dataWorld(f)).value();
     const auto t0 = std::chrono::steady_clock::now();
     const Result<GroundTruth> gt = GroundTruth::build(w);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -179,7 +179,7 @@ TEST(SimGroundTruth, sharedWorldsBuildAndStartIsFree) {
 TEST(SimGroundTruth, pointRadiusSealsTheSparseTunnelCloud) {
   // darpa_tunnel.pcd is a sparse surface: with one cell per point the flood fill leaks out of the tunnel into
   // the rest of the box; marking the cells within 0.1 m of each point seals it.
-  const World w = loadWorld(test::sharedWorld("darpa_tunnel.yaml")).value();
+  const World w = loadWorld(test::dataWorld("darpa_tunnel.yaml")).value();
   const double box = (w.bounds.max - w.bounds.min).prod();
   GroundTruthConfig sealed;
   sealed.point_radius = 0.1;

@@ -1,13 +1,13 @@
-// Tests of harness/sim/pcd.h and stl.h: round trips, the shared clouds, and hostile bytes.
+// Tests of sim/pcd.h and stl.h: round trips, the data folder's clouds, and hostile bytes.
 
 #include <cstring>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/pcd.h"
-#include "harness/sim/stl.h"
 #include "property_tests/sim/test_util.h"
+#include "sim/pcd.h"
+#include "sim/stl.h"
 
 namespace omnitopo::sim {
 namespace {
@@ -60,9 +60,9 @@ TEST(SimPcd, asciiWithExtraFieldsAndNanPoints) {
 }
 
 // spec: SIM-2
-TEST(SimPcd, sharedCloudsParse) {
+TEST(SimPcd, dataCloudsParse) {
   for (const char* f : {"darpa_tunnel.pcd", "pillar.pcd"}) {
-    const Result<PointCloud> c = readPcdFile(test::sharedWorld(f));
+    const Result<PointCloud> c = readPcdFile(test::dataWorld(f));
     ASSERT_TRUE(c.ok()) << c.error().describe();
     EXPECT_GT(c.value().points.size(), 100000u);
     EXPECT_EQ(c.value().non_finite_skipped, 0u);

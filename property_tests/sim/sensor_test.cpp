@@ -1,4 +1,4 @@
-// Tests of harness/sim/sensor.h: range limits, points on surfaces, body frame, determinism, noise level.
+// Tests of sim/sensor.h: range limits, points on surfaces, body frame, determinism, noise level.
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/sensor.h"
 #include "property_tests/sim/test_util.h"
+#include "sim/sensor.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -5,12 +5,12 @@
 #include <fstream>
 #include <string>
 
-#include "harness/sim/world.h"
+#include "sim/world.h"
 
 namespace omnitopo::sim::test {
 
-/// The shared worlds folder.
-inline std::string sharedWorld(const std::string& file) { return std::string(OMNITOPO_SHARED_DIR) + "/worlds/" + file; }
+/// A world file of the data folder's worlds/.
+inline std::string dataWorld(const std::string& file) { return std::string(OMNITOPO_DATA_DIR) + "/worlds/" + file; }
 
 /// A fresh temporary folder for one test.
 inline std::filesystem::path tempDir(const std::string& name) {

@@ -1,10 +1,10 @@
-// Tests of harness/sim/vehicle.h: straight motions are checked and collisions are reported.
+// Tests of sim/vehicle.h: straight motions are checked and collisions are reported.
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/sim/vehicle.h"
 #include "property_tests/sim/test_util.h"
+#include "sim/vehicle.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -1,14 +1,14 @@
-// Tests of harness/sim/world_yaml.h: the shared worlds load, and every kind of bad input is a clear error.
+// Tests of sim/world_yaml.h: the data folder's worlds load, and every kind of bad input is a clear error.
 
 #include <gtest/gtest.h>
 
-#include "harness/sim/world_yaml.h"
 #include "property_tests/sim/test_util.h"
+#include "sim/world_yaml.h"
 
 namespace omnitopo::sim {
 namespace {
 
-using test::sharedWorld;
+using test::dataWorld;
 
 std::string errorOf(const Result<World>& r) { return r.ok() ? std::string("(no error)") : r.error().describe(); }
 
@@ -17,7 +17,7 @@ Result<World> parse(const std::string& yaml) { return parseWorld(yaml, "w.yaml",
 const char* kMinimal = "bounds: {min: [0, 0, 0], max: [4, 4, 2]}\nstart: [1, 1, 1]\n";
 
 // spec: SIM-1
-TEST(SimWorldYaml, sharedWorldsLoadWithTheirBoundsAndStart) {
+TEST(SimWorldYaml, dataWorldsLoadWithTheirBoundsAndStart) {
   struct Expected {
     const char* file;
     Vec3 min, max, start;
@@ -32,7 +32,7 @@ TEST(SimWorldYaml, sharedWorldsLoadWithTheirBoundsAndStart) {
   };
   for (const Expected& e : cases) {
     SCOPED_TRACE(e.file);
-    const Result<World> w = loadWorld(sharedWorld(e.file));
+    const Result<World> w = loadWorld(dataWorld(e.file));
     ASSERT_TRUE(w.ok()) << errorOf(w);
     EXPECT_EQ(w.value().bounds.min, e.min);
     EXPECT_EQ(w.value().bounds.max, e.max);

@@ -1,16 +1,16 @@
-// The TSPLIB instances in ../shared/tsplib: exact proofs and heuristic quality.
+// The TSPLIB instances in data/tsplib: exact proofs and heuristic quality.
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "harness/tsplib/tsplib.h"
+#include "app/tsplib/tsplib.h"
 #include "solvers/atsp/solve.h"
 
 namespace omnitopo::atsp {
 namespace {
 
-CostMatrix loadShared(const std::string& name) {
-  auto inst = tsplib::load(std::string(OMNITOPO_SHARED_DIR) + "/tsplib/" + name + ".atsp");
+CostMatrix loadInstance(const std::string& name) {
+  auto inst = tsplib::load(std::string(OMNITOPO_DATA_DIR) + "/tsplib/" + name + ".atsp");
   EXPECT_TRUE(inst.ok()) << (inst.ok() ? "" : inst.error().describe());
   return std::move(inst).value().matrix;
 }
@@ -23,7 +23,7 @@ struct Known {
 // spec: ATSP-6 ATSP-7
 TEST(AtspTsplib, exactProvesThePublishedOptima) {
   for (const Known k : {Known{"br17", 39}, Known{"ftv33", 1286}, Known{"ftv38", 1530}, Known{"ftv47", 1776}}) {
-    const auto r = solveExact(loadShared(k.name), Mode::closed(0));
+    const auto r = solveExact(loadInstance(k.name), Mode::closed(0));
     ASSERT_TRUE(r.ok()) << k.name << ": " << r.error().describe();
     EXPECT_TRUE(r.value().proven_optimal) << k.name;
     EXPECT_EQ(r.value().cost, k.optimum) << k.name;
@@ -33,7 +33,7 @@ TEST(AtspTsplib, exactProvesThePublishedOptima) {
 
 // spec: ATSP-7
 TEST(AtspTsplib, branchAndBoundStoppedByNodeLimitReportsAGap) {
-  const auto r = solveBranchAndBound(loadShared("ft53"), Mode::closed(0), [] {
+  const auto r = solveBranchAndBound(loadInstance("ft53"), Mode::closed(0), [] {
     Options o;
     o.node_limit = 50;
     return o;
@@ -60,7 +60,7 @@ Solution heuristic(const CostMatrix& c, std::uint64_t seed) {
 // spec: ATSP-4
 TEST(AtspTsplib, heuristicStaysWithinOnePercentOnEverySeed) {
   for (const Known k : kAll) {
-    const CostMatrix c = loadShared(k.name);
+    const CostMatrix c = loadInstance(k.name);
     for (std::uint64_t seed = 1; seed <= 20; ++seed) {
       const Solution s = heuristic(c, seed);
       EXPECT_GE(s.cost, k.optimum) << k.name;
@@ -73,7 +73,7 @@ TEST(AtspTsplib, heuristicStaysWithinOnePercentOnEverySeed) {
 // spec: ATSP-4 ATSP-9
 TEST(AtspTsplib, heuristicReachesThePublishedOptimumOnFourOfFiveSeeds) {
   for (const Known k : kAll) {
-    const CostMatrix c = loadShared(k.name);
+    const CostMatrix c = loadInstance(k.name);
     int hits = 0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) hits += heuristic(c, seed).cost == k.optimum ? 1 : 0;
     EXPECT_GE(hits, 4) << k.name;

@@ -1,0 +1,117 @@
+#include "app/bench/method_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "app/bench/dense_report.h"
+#include "app/explore/run_report.h"
+#include "sim/builtin_worlds.h"
+#include "sim/world_source.h"
+
+namespace omnitopo::bench {
+
+namespace {
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// What every run needs before a policy: the world, its ground truth and the coverage tracker (which points to
+// the ground truth, so the whole stays where it was built).
+struct Simulated {
+  sim::World world;
+  std::optional<sim::GroundTruth> gt;
+  std::optional<sim::CoverageTracker> tracker;
+};
+
+Result<std::unique_ptr<Simulated>> simulator(const MethodRun& run, explore::RunConfig& rc) {
+  rc.setSeed(run.seed);
+  if (Status s = rc.validate(); !s) return s.error();
+  auto world = buildWorld(run.world, run.seed, rc.vehicle.radius);
+  if (!world.ok()) return world.error();
+  auto gt = sim::GroundTruth::build(world.value(), rc.ground_truth);
+  if (!gt.ok()) return gt.error();
+  if (Status s = sim::checkStartClear(world.value(), rc.vehicle.radius); !s) return s.error();
+  auto reachable = sim::computeReachable(gt.value(), world.value().start, rc.vehicle.radius);
+  if (!reachable.ok()) return reachable.error();
+  auto out = std::make_unique<Simulated>();
+  out->world = std::move(world).value();
+  out->gt.emplace(std::move(gt).value());
+  out->tracker.emplace(*out->gt, std::move(reachable).value());
+  return out;
+}
+
+dense::SensorLayout layoutOf(const sim::SensorConfig& s) {
+  dense::SensorLayout l;
+  l.azimuth_step_deg = s.azimuth_step_deg;
+  l.elevation_min_deg = s.elevation_min_deg;
+  l.elevation_max_deg = s.elevation_max_deg;
+  l.elevation_step_deg = s.elevation_step_deg;
+  l.d_max = s.d_max;
+  l.range_noise_k = s.noise ? s.range_noise_k : 0.0;
+  return l;
+}
+}  // namespace
+
+Result<sim::World> buildWorld(const WorldSpec& spec, std::uint64_t seed, double vehicle_radius) {
+  if (spec.tunnel_length_m > 0.0) {
+    if (!(spec.tunnel_length_m >= 10.0 && spec.tunnel_length_m <= 2000.0))
+      return Error{"must be in [10, 2000] metres", "tunnel_length_m"};
+    const sim::TunnelConfig cfg = sim::tunnelOfLength(spec.tunnel_length_m);
+    if (Status s = cfg.validate(); !s) return s.error();
+    sim::World w = sim::makeTunnel(cfg, seed);
+    w.name = "tunnel_" + std::to_string(static_cast<int>(std::lround(spec.tunnel_length_m))) + "m";
+    return w;
+  }
+  sim::WorldLoadConfig load;
+  load.vehicle_radius = vehicle_radius;
+  return sim::makeWorld(spec.name_or_path, seed, load);
+}
+
+Result<std::size_t> buildSimulatorOnly(const MethodRun& run) {
+  explore::RunConfig rc = run.config;
+  auto s = simulator(run, rc);
+  if (!s.ok()) return s.error();
+  return s.value()->gt->cellCount();
+}
+
+Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn& progress) {
+  if (run.method != "topo" && run.method != "dense")
+    return Error{"unknown method '" + run.method + "' (known: dense, topo)", "method"};
+  explore::RunConfig rc = run.config;
+  auto simulated = simulator(run, rc);
+  if (!simulated.ok()) return simulated.error();
+  sim::World& world = simulated.value()->world;
+  const sim::GroundTruth& gt = *simulated.value()->gt;
+  sim::CoverageTracker& tracker = *simulated.value()->tracker;
+  const Box bounds{world.bounds.min, world.bounds.max};
+  nlohmann::json report;
+  if (run.method == "topo") {
+    planner::ExplorerConfig ex = rc.explorer;
+    ex.graph.bounds = bounds;
+    auto explorer = planner::Explorer::create(ex, steadySeconds);
+    if (!explorer.ok()) return explorer.error();
+    planner::Explorer& policy = explorer.value();
+    auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
+    auto rec = explore::simulate(world, gt, tracker, policy, rc, counts, progress);
+    if (!rec.ok()) return rec.error();
+    report = explore::topoReport(world.name, run.seed, rec.value(), policy);
+    if (Status s = explore::writeRunFiles(run.out_dir, report, rec.value(), world, gt, tracker, policy); !s)
+      return s.error();
+  } else {
+    const dense::DenseVehicle vehicle{rc.explorer.v_max, rc.explorer.a_max, rc.vehicle.radius};
+    auto explorer = dense::DenseExplorer::create(rc.dense, bounds, layoutOf(rc.sensor), vehicle, steadySeconds);
+    if (!explorer.ok()) return explorer.error();
+    dense::DenseExplorer& policy = explorer.value();
+    auto counts = [&] { return std::make_pair(policy.targets().size(), policy.stats().last_clusters); };
+    auto rec = explore::simulate(world, gt, tracker, policy, rc, counts, progress);
+    if (!rec.ok()) return rec.error();
+    report = denseReport(world.name, run.seed, rec.value(), policy);
+    if (Status s = writeDenseRunFiles(run.out_dir, report, rec.value(), world, gt, tracker, policy); !s)
+      return s.error();
+  }
+  return report;
+}
+
+}  // namespace omnitopo::bench

@@ -1,0 +1,41 @@
+#pragma once
+// One simulated exploration run of either method ("topo" or "dense") in one world, leaving the same files as
+// `omnitopo explore` (report.json, progress.csv, coverage.png, map.png). Used by `explore` and by `bench`.
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/explore/run_config.h"
+#include "app/explore/simulation.h"
+#include "sim/world.h"
+
+namespace omnitopo::bench {
+
+/// A world as a run names it: a built-in name or a world YAML path, or the built-in tunnel at a length.
+struct WorldSpec {
+  std::string name_or_path = "tunnel";
+  double tunnel_length_m = 0.0;  ///< > 0: sim::tunnelOfLength(this), named "tunnel_<L>m"
+};
+
+/// The world of a spec (seeded for built-in ones); vehicle_radius for the start check of YAML worlds.
+Result<sim::World> buildWorld(const WorldSpec& spec, std::uint64_t seed, double vehicle_radius);
+
+/// Everything one run needs.
+struct MethodRun {
+  WorldSpec world;
+  std::string method = "topo";  ///< "topo" or "dense"
+  std::uint64_t seed = 1;
+  explore::RunConfig config = explore::defaultRunConfig();  ///< seeds are set from `seed`
+  std::string out_dir;
+};
+
+/// Runs it and writes its files into out_dir; returns the report.json object. Errors name the bad input.
+Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn& progress = {});
+
+/// Builds only the run's world, ground truth and coverage sets, no policy: what the simulator alone holds
+/// (for attributing peak RSS). Returns the ground truth's cell count.
+Result<std::size_t> buildSimulatorOnly(const MethodRun& run);
+
+}  // namespace omnitopo::bench

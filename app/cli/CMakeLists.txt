@@ -1,0 +1,8 @@
+# app/cli: the `omnitopo` command-line tool. One file per subcommand (registerXCommand(CLI::App&)).
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_executable(omnitopo main.cpp atsp_command.cpp bench_command.cpp data_dir.cpp demo_command.cpp explore_command.cpp)
+target_link_libraries(omnitopo PRIVATE omnitopo_core omnitopo_tsplib omnitopo_atsp omnitopo_explore omnitopo_bench CLI11::CLI11 nlohmann_json::nlohmann_json
+  omnitopo_options)
+# `bench` and `explore` find the data folder's worlds (overridden by $OMNITOPO_DATA_DIR or --data).
+set_source_files_properties(data_dir.cpp PROPERTIES COMPILE_DEFINITIONS OMNITOPO_DATA_DIR="${OMNITOPO_DATA_DIR}")

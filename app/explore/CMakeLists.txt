@@ -1,0 +1,10 @@
+# app/explore: the simulated exploration run (sensor → policy → vehicle), its config and its report files.
+find_package(nlohmann_json REQUIRED)
+find_package(yaml-cpp REQUIRED)
+add_library(omnitopo_explore STATIC
+  run_config.cpp
+  run_report.cpp
+  simulation.cpp
+)
+target_link_libraries(omnitopo_explore PUBLIC omnitopo_planner omnitopo_dense omnitopo_sim omnitopo_plot nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)

@@ -1,0 +1,10 @@
+# Tests of baselines/dense (the dense baseline) and of `omnitopo bench`.
+find_package(nlohmann_json REQUIRED)
+add_executable(dense_tests test_ray_cast.cpp test_dense_explorer.cpp test_frontier_map.cpp)
+target_link_libraries(dense_tests PRIVATE omnitopo_bench rapidcheck rapidcheck_gtest GTest::gtest_main)
+gtest_discover_tests(dense_tests TEST_PREFIX "dense." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_executable(test_bench_cli test_bench_cli.cpp)
+target_link_libraries(test_bench_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main omnitopo_options)
+target_compile_definitions(test_bench_cli PRIVATE OMNITOPO_EXE="$<TARGET_FILE:omnitopo>")
+add_dependencies(test_bench_cli omnitopo)
+gtest_discover_tests(test_bench_cli TEST_PREFIX "cli." PROPERTIES TIMEOUT 400)

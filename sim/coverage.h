@@ -1,0 +1,63 @@
+#pragma once
+// Coverage from ground truth, never from the planner: the volume the vehicle can reach from the start, and
+// the part of it that noise-free sensor rays have passed through.
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/result.h"
+#include "sim/cell_set.h"
+#include "sim/ground_truth.h"
+
+namespace omnitopo::sim {
+
+/// The reachable volume: sphere centres connected to the start, and the cells the body can occupy.
+struct ReachableSet {
+  double vehicle_radius = 0.15;  ///< metres, the radius it was computed for
+  CellSet centres;  ///< cells (centres inside the bounds) where the vehicle sphere fits, 6-connected to the start
+  CellSet volume;   ///< centres dilated by the vehicle radius: cells the body can reach
+  /// Bytes held (capacity).
+  std::size_t memoryBytes() const noexcept { return centres.memoryBytes() + volume.memoryBytes(); }
+};
+
+/// Flood fill (6-connectivity) from the start through cells whose centre is inside the bounds and admits a
+/// free sphere of vehicle_radius; then dilation by the radius. Error when the start itself is not free.
+Result<ReachableSet> computeReachable(const GroundTruth& gt, const Vec3& start, double vehicle_radius = 0.15);
+
+/// Observed cells (any free cell a noise-free ray passed through) and coverage of the reachable volume.
+/// Holds a pointer to the ground truth, which must outlive it.
+class CoverageTracker {
+ public:
+  CoverageTracker(const GroundTruth& gt, ReachableSet reachable);
+
+  /// Marks free cell i as observed (the sensor's traversal calls this for every free cell a ray crosses).
+  void markObserved(std::size_t i) noexcept {
+    if (observed_.insert(i) && reachable_.volume.test(i)) ++observed_reachable_;
+  }
+  /// Casts noise-free rays with directions dirs_B (body frame, unit) from the true pose up to d_max metres and
+  /// marks what they pass through. Use the sensor's capture() instead to share its rays.
+  void observeRays(const Eigen::Isometry3d& T_W_B_true, const std::vector<Vec3>& dirs_B, double d_max);
+
+  /// |observed ∩ reachable| / |reachable|, in [0, 1].
+  double coverage() const noexcept;
+  /// |observed ∩ reachable| x cell volume, m^3.
+  double exploredVolumeM3() const noexcept;
+  /// |reachable| x cell volume, m^3.
+  double reachableVolumeM3() const noexcept;
+  std::size_t observedCount() const noexcept { return observed_.count(); }
+  std::size_t observedReachableCount() const noexcept { return observed_reachable_; }
+  const ReachableSet& reachable() const noexcept { return reachable_; }
+  const CellSet& observed() const noexcept { return observed_; }
+  /// Bytes held (capacity): observed and reachable sets.
+  std::size_t memoryBytes() const noexcept { return observed_.memoryBytes() + reachable_.memoryBytes(); }
+
+ private:
+  const GroundTruth* gt_;
+  ReachableSet reachable_;
+  CellSet observed_;
+  std::size_t observed_reachable_ = 0;
+};
+
+}  // namespace omnitopo::sim

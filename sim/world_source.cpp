@@ -1,0 +1,18 @@
+#include "sim/world_source.h"
+
+#include "sim/builtin_worlds.h"
+
+namespace omnitopo::sim {
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+Result<World> makeWorld(const std::string& name_or_path, std::uint64_t seed, const WorldLoadConfig& cfg) {
+  if (endsWith(name_or_path, ".yaml") || endsWith(name_or_path, ".yml")) return loadWorld(name_or_path, cfg);
+  return makeBuiltinWorld(name_or_path, seed);
+}
+
+}  // namespace omnitopo::sim

@@ -1,0 +1,17 @@
+#pragma once
+// One entry point for "a world by name or file", as a command line takes it.
+
+#include <cstdint>
+#include <string>
+
+#include "core/result.h"
+#include "sim/world.h"
+#include "sim/world_yaml.h"
+
+namespace omnitopo::sim {
+
+/// A path ending in .yaml or .yml is loaded with loadWorld; anything else is a built-in world name
+/// (makeBuiltinWorld with the seed). Errors name the file or list the built-in names.
+Result<World> makeWorld(const std::string& name_or_path, std::uint64_t seed, const WorldLoadConfig& cfg = {});
+
+}  // namespace omnitopo::sim
