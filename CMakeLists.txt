@@ -45,7 +45,7 @@ if(OMNITOPO_FUZZ)
 endif()
 
 add_subdirectory(core)
-foreach(dir solvers planner sim baselines harness app)
+foreach(dir solvers planner perception sim baselines harness app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # clang-format check (ci/.clang-format: Google style, 120 columns) over the C++ sources of core/ planner/
-# solvers/ sim/ baselines/ harness/ app/ property_tests/ fuzz/ bench/. A file that is not formatted fails,
-# unless its path starts with a prefix listed in ci/format_pending.txt (work in progress): those are listed,
-# not enforced.
+# solvers/ perception/ sim/ baselines/ harness/ app/ property_tests/ fuzz/ bench/. A file that is not formatted
+# fails, unless its path starts with a prefix listed in ci/format_pending.txt (work in progress): those are
+# listed, not enforced.
 # `bash ci/format.sh --fix` formats every enforced file in place instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,7 +18,7 @@ is_pending() {
 enforced=() skipped=()
 while IFS= read -r f; do
   if is_pending "$f"; then skipped+=("$f"); else enforced+=("$f"); fi
-done < <(git ls-files -- core planner solvers sim baselines harness app property_tests fuzz bench | grep -E '\.(h|hpp|cpp|cc)$')
+done < <(git ls-files -- core planner solvers perception sim baselines harness app property_tests fuzz bench | grep -E '\.(h|hpp|cpp|cc)$')
 
 if [[ "${1:-}" == "--fix" ]]; then
   clang-format "$style" -i "${enforced[@]}"

@@ -13,6 +13,8 @@ PACKAGES=(
   libompl-dev libnlopt-cxx-dev coinor-libipopt-dev
   # tests and benchmarks
   librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # perception: camera models' remap, stereo matching (StereoSGBM), image files in the tools
+  libopencv-dev
   # simulator and application: world files, JSON output, command line, figures (and a font for their text)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcairo2-dev fonts-dejavu-core
   # fuzzing (libFuzzer, ASan, UBSan) and the format and lint checks

@@ -14,7 +14,7 @@ CONTRACT_LINE = re.compile(r"^- Contract: `([^`]+)`")
 MACRO = re.compile(r'OMNITOPO_(?:EXPECTS|ENSURES|INVARIANT)\(\s*"([A-Z]+-\d+)"')
 TAG = re.compile(r"^\s*//\s*spec:\s*(.+)$")
 TEST_NAME = re.compile(r"(?:RC_GTEST_PROP|TEST|TEST_F|TEST_P|TYPED_TEST)\(\s*(\w+)\s*,\s*(\w+)")
-SOURCE_DIRS = ["core", "planner", "solvers", "sim", "baselines", "harness", "app"]
+SOURCE_DIRS = ["core", "planner", "solvers", "perception", "sim", "baselines", "harness", "app"]
 
 
 def clauses():

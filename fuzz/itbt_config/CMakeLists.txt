@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(itbt_config omnitopo_perception)

@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(kalibr_camchain omnitopo_perception)

@@ -1,0 +1,250 @@
+#include "perception/depth_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/contract.h"
+
+namespace omnitopo::perception {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+double now(const Clock* clock) { return clock ? clock->seconds() : 0.0; }
+
+/// Checks one image and makes it grey; the report says what was wrong.
+CameraReport checkImage(const cv::Mat& img, const Camera& cam, const ImageQualityConfig& q, cv::Mat& grey) {
+  const ImageSize want = cam.model->imageSize();
+  auto fail = [](ImageState s, std::string m) { return CameraReport{s, std::move(m)}; };
+  if (img.empty()) return fail(ImageState::Missing, "no image");
+  if (img.depth() != CV_8U || (img.channels() != 1 && img.channels() != 3))
+    return fail(ImageState::WrongFormat, "expected 8-bit grey or colour, got depth " + std::to_string(img.depth()) +
+                                             " with " + std::to_string(img.channels()) + " channels");
+  if (img.cols != want.width || img.rows != want.height)
+    return fail(ImageState::WrongSize, "expected " + std::to_string(want.width) + " x " + std::to_string(want.height) +
+                                           ", got " + std::to_string(img.cols) + " x " + std::to_string(img.rows));
+  if (img.channels() == 3)
+    cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = img;
+  std::size_t n = 0, dark = 0, bright = 0;
+  for (int v = 0; v < grey.rows; v += 4) {
+    const std::uint8_t* row = grey.ptr<std::uint8_t>(v);
+    for (int u = 0; u < grey.cols; u += 4, ++n) {
+      dark += row[u] < q.dark_level;
+      bright += row[u] >= q.saturated_level;
+    }
+  }
+  if (static_cast<double>(dark) > q.dark_fraction * static_cast<double>(n))
+    return fail(ImageState::TooDark, std::to_string(100 * dark / n) + " % of the pixels are dark");
+  if (static_cast<double>(bright) > q.saturated_fraction * static_cast<double>(n))
+    return fail(ImageState::Saturated, std::to_string(100 * bright / n) + " % of the pixels are saturated");
+  return {};
+}
+
+double azimuthDeg(const Vec3& d, const Vec3& up) {
+  const Vec3 x_h = (Vec3::UnitX() - Vec3::UnitX().dot(up) * up);
+  const Vec3 ref =
+      x_h.norm() > 1e-6 ? Vec3(x_h.normalized()) : Vec3((Vec3::UnitY() - Vec3::UnitY().dot(up) * up).normalized());
+  const Vec3 ref90 = up.cross(ref);
+  return std::atan2(d.dot(ref90), d.dot(ref)) * 180.0 / kPi;
+}
+}  // namespace
+
+Status ImageQualityConfig::validate() const {
+  if (dark_level < 0 || dark_level > 255) return Error{"must be 0 to 255", "dark_level"};
+  if (saturated_level < 1 || saturated_level > 255) return Error{"must be 1 to 255", "saturated_level"};
+  if (!(dark_fraction > 0.0 && dark_fraction <= 1.0)) return Error{"must be in (0, 1]", "dark_fraction"};
+  if (!(saturated_fraction > 0.0 && saturated_fraction <= 1.0)) return Error{"must be in (0, 1]", "saturated_fraction"};
+  return Ok{};
+}
+
+Status DepthPipelineConfig::validate() const {
+  if (Status s = view.validate(); !s) return Error{s.error().message, "view." + s.error().where};
+  if (Status s = confidence.validate(); !s) return Error{s.error().message, "confidence." + s.error().where};
+  if (Status s = quality.validate(); !s) return Error{s.error().message, "quality." + s.error().where};
+  return Ok{};
+}
+
+const char* imageStateName(ImageState s) {
+  switch (s) {
+    case ImageState::Ok: return "ok";
+    case ImageState::Missing: return "missing";
+    case ImageState::WrongSize: return "wrong size";
+    case ImageState::WrongFormat: return "wrong format";
+    case ImageState::TooDark: return "too dark";
+    case ImageState::Saturated: return "saturated";
+  }
+  return "?";
+}
+
+bool DepthFrame::degraded() const {
+  return std::any_of(cameras.begin(), cameras.end(), [](const CameraReport& c) { return c.state != ImageState::Ok; });
+}
+
+Result<DepthPipeline> DepthPipeline::build(const Rig& rig, const DepthPipelineConfig& cfg) {
+  if (Status s = cfg.validate(); !s) return s.error();
+  if (Status s = checkRig(rig); !s) return s.error();
+  if (rig.cameras.size() > 255) return Error{"at most 255 cameras", "cameras"};
+  DepthPipeline p;
+  p.rig_ = rig;
+  p.cfg_ = cfg;
+  const auto pairs = cfg.pairs.empty() ? ringPairs(rig) : cfg.pairs;
+  if (pairs.empty()) return Error{"the rig has no pair of cameras to match", "pairs"};
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    Result<VirtualPair> vp = makeVirtualPair(rig, pairs[k].first, pairs[k].second, cfg.view);
+    if (!vp) return Error{vp.error().message, "pairs[" + std::to_string(k) + "]"};
+    p.pairs_.push_back(std::move(vp.value()));
+  }
+  Vec3 down = Vec3::Zero();
+  for (const Camera& c : rig.cameras) down += c.T_B_C.linear().col(1);
+  p.up_B_ = down.norm() > 1e-9 ? Vec3(-down.normalized()) : Vec3(Vec3::UnitZ());
+  return p;
+}
+
+int DepthPipeline::requiredDisparities() const {
+  double widest = 0.0;
+  for (const VirtualPair& p : pairs_) widest = std::max(widest, p.f * p.baseline);
+  const int d = static_cast<int>(std::ceil(widest / cfg_.confidence.min_range)) + 1;
+  return std::clamp((d + 15) / 16 * 16, 16, 512);
+}
+
+std::vector<AzimuthInterval> DepthPipeline::pairSectors() const {
+  std::vector<AzimuthInterval> out;
+  for (const VirtualPair& p : pairs_) {
+    const double c = azimuthDeg(p.R_B_V.col(2), up_B_);
+    out.push_back({c - cfg_.view.hfov_deg / 2.0, c + cfg_.view.hfov_deg / 2.0});
+  }
+  return out;
+}
+
+cv::Mat DepthPipeline::view(const cv::Mat& source_level, const cv::Mat& map, const cv::Mat& valid) const {
+  cv::Mat out;
+  cv::remap(source_level, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  if (cfg_.normalize_exposure) {
+    cv::Scalar mean, sd;
+    cv::meanStdDev(out, mean, sd, valid);
+    if (sd[0] > 1.0) out.convertTo(out, CV_8U, 48.0 / sd[0], 128.0 - 48.0 / sd[0] * mean[0]);
+  }
+  return out;
+}
+
+std::pair<cv::Mat, cv::Mat> DepthPipeline::rectify(std::size_t k, const std::vector<cv::Mat>& grey) const {
+  OMNITOPO_EXPECTS("STEREO-6", k < pairs_.size() && grey.size() == rig_.cameras.size());
+  const VirtualPair& p = pairs_[k];
+  auto level = [](const cv::Mat& img, int l) {
+    cv::Mat out = img;
+    for (int i = 0; i < l; ++i) cv::pyrDown(out, out);
+    return out;
+  };
+  return {view(level(grey[p.left], p.level_left), p.map_left, p.valid_left),
+          view(level(grey[p.right], p.level_right), p.map_right, p.valid_right)};
+}
+
+DepthFrame DepthPipeline::process(const std::vector<cv::Mat>& images, StereoMatcher& matcher,
+                                  const Clock* clock) const {
+  OMNITOPO_EXPECTS("STEREO-6", images.size() == rig_.cameras.size());
+  DepthFrame frame;
+  double t = now(clock);
+  auto lap = [&](double& into) {
+    const double t2 = now(clock);
+    into += t2 - t;
+    t = t2;
+  };
+  // Check each image and build the pyramid levels its pairs sample.
+  const std::size_t n = rig_.cameras.size();
+  std::vector<std::vector<cv::Mat>> levels(n);
+  std::vector<int> max_level(n, 0);
+  for (const VirtualPair& p : pairs_) {
+    max_level[p.left] = std::max(max_level[p.left], p.level_left);
+    max_level[p.right] = std::max(max_level[p.right], p.level_right);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    cv::Mat grey;
+    frame.cameras.push_back(checkImage(images[i], rig_.cameras[i], cfg_.quality, grey));
+    if (frame.cameras.back().state != ImageState::Ok) continue;
+    levels[i].push_back(grey);
+    for (int l = 1; l <= max_level[i]; ++l) {
+      cv::Mat down;
+      cv::pyrDown(levels[i].back(), down);
+      levels[i].push_back(down);
+    }
+  }
+  lap(frame.times.prepare_s);
+  const bool two_way = cfg_.confidence.two_way_check;
+  std::vector<PairDepth> depths(pairs_.size());
+  frame.ranges.resize(pairs_.size());
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const VirtualPair& p = pairs_[k];
+    PairReport report;
+    report.left = p.left;
+    report.right = p.right;
+    report.ran = frame.cameras[p.left].state == ImageState::Ok && frame.cameras[p.right].state == ImageState::Ok;
+    if (report.ran) {
+      const cv::Mat left = view(levels[p.left][static_cast<std::size_t>(p.level_left)], p.map_left, p.valid_left);
+      const cv::Mat right = view(levels[p.right][static_cast<std::size_t>(p.level_right)], p.map_right, p.valid_right);
+      lap(frame.times.remap_s);
+      const cv::Mat disp = matcher.match(left, right);
+      OMNITOPO_ENSURES("STEREO-3", disp.type() == CV_32F && disp.size() == left.size());
+      cv::Mat disp_right;
+      if (two_way) {
+        cv::Mat lf, rf, dr;
+        cv::flip(left, lf, 1);
+        cv::flip(right, rf, 1);
+        dr = matcher.match(rf, lf);
+        cv::flip(dr, disp_right, 1);
+      }
+      lap(frame.times.match_s);
+      depths[k] = depthFromDisparity(p, disp, two_way ? &disp_right : nullptr,
+                                     textureMap(left, cfg_.confidence.texture_block), cfg_.confidence);
+      report.counts = depths[k].counts;
+      report.points = depths[k].points_B.size();
+      frame.ranges[k] = depths[k].range;
+      lap(frame.times.filter_s);
+    }
+    frame.pairs.push_back(report);
+  }
+  std::size_t total = 0;
+  for (const PairDepth& d : depths) total += d.points_B.size();
+  frame.points_B.reserve(total);
+  frame.camera_id.reserve(total);
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    frame.points_B.insert(frame.points_B.end(), depths[k].points_B.begin(), depths[k].points_B.end());
+    frame.camera_id.insert(frame.camera_id.end(), depths[k].points_B.size(), static_cast<std::uint8_t>(pairs_[k].left));
+  }
+  // Blind sectors: the 1-degree azimuth bins no running pair's views cover.
+  const std::vector<AzimuthInterval> sectors = pairSectors();
+  bool seen[360] = {};
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!frame.pairs[k].ran) continue;
+    for (int b = 0; b < 360; ++b) {
+      const double centre = -180.0 + b + 0.5;
+      const double off = std::remainder(centre - (sectors[k].from_deg + sectors[k].to_deg) / 2.0, 360.0);
+      if (std::abs(off) <= cfg_.view.hfov_deg / 2.0) seen[b] = true;
+    }
+  }
+  for (int b = 0; b < 360;) {
+    if (seen[b]) {
+      ++b;
+      continue;
+    }
+    int e = b;
+    while (e < 360 && !seen[e]) ++e;
+    frame.blind.push_back({-180.0 + b, -180.0 + e});
+    b = e;
+  }
+  // An arc through 180 degrees is one interval.
+  if (frame.blind.size() > 1 && frame.blind.front().from_deg == -180.0 && frame.blind.back().to_deg == 180.0) {
+    frame.blind.back().to_deg = frame.blind.front().to_deg + 360.0;
+    frame.blind.erase(frame.blind.begin());
+  }
+  lap(frame.times.fuse_s);
+  OMNITOPO_ENSURES("STEREO-6", frame.points_B.size() == frame.camera_id.size() && frame.cameras.size() == n &&
+                                   frame.pairs.size() == pairs_.size());
+  return frame;
+}
+
+}  // namespace omnitopo::perception

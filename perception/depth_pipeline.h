@@ -1,0 +1,123 @@
+#pragma once
+// The omnidirectional depth pipeline: per frame, the fisheye images of a rig are checked, sampled into each
+// pair's rectified views (remap tables built once), matched, filtered and triangulated, and the pairs' points
+// fused into one body-frame cloud with each point's camera. A camera that is missing or unusable only blinds
+// the pairs it belongs to; the frame says which sectors are blind (spec/perception.md STEREO-6).
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/frame.h"
+#include "core/result.h"
+#include "perception/clock.h"
+#include "perception/disparity_depth.h"
+#include "perception/rig.h"
+#include "perception/stereo_matcher.h"
+#include "perception/virtual_pair.h"
+
+namespace omnitopo::perception {
+
+/// When an image is unusable.
+struct ImageQualityConfig {
+  int dark_level = 8;               ///< grey level below which a pixel is dark
+  double dark_fraction = 0.98;      ///< an image with more dark pixels than this is too dark
+  int saturated_level = 250;        ///< grey level from which a pixel is saturated
+  double saturated_fraction = 0.9;  ///< an image with more saturated pixels than this is saturated
+  Status validate() const;
+};
+
+struct DepthPipelineConfig {
+  VirtualViewConfig view;
+  ConfidenceConfig confidence;
+  ImageQualityConfig quality;
+  /// Camera index pairs to match; empty: ringPairs(rig).
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  /// Stretch each view to the same mean and spread before matching (cameras differ in exposure).
+  bool normalize_exposure = true;
+  Status validate() const;
+};
+
+/// What became of one camera's image.
+enum class ImageState : std::uint8_t { Ok, Missing, WrongSize, WrongFormat, TooDark, Saturated };
+/// "ok", "missing", ...
+const char* imageStateName(ImageState s);
+
+struct CameraReport {
+  ImageState state = ImageState::Ok;
+  std::string message;  ///< empty when ok; otherwise what was wrong, for people
+};
+
+struct PairReport {
+  std::size_t left = 0, right = 0;
+  bool ran = false;    ///< false: a camera of the pair was unusable
+  PixelCounts counts;  ///< zero when it did not run
+  std::size_t points = 0;
+};
+
+/// Body azimuth interval (degrees, counter-clockwise about the rig's up axis from the body x axis projected on
+/// the horizontal plane): from_deg in [-180, 180), from_deg < to_deg <= from_deg + 360 (to_deg may pass 180).
+struct AzimuthInterval {
+  double from_deg = 0.0, to_deg = 0.0;
+};
+
+/// Seconds per stage; all zero when no clock was given.
+struct StageTimes {
+  double prepare_s = 0.0;  ///< checks, grey conversion, pyramids
+  double remap_s = 0.0;
+  double match_s = 0.0;
+  double filter_s = 0.0;  ///< texture, confidence filter, triangulation
+  double fuse_s = 0.0;
+  double total() const { return prepare_s + remap_s + match_s + filter_s + fuse_s; }
+};
+
+/// One frame's depth.
+struct DepthFrame {
+  std::vector<Point3f> points_B;        ///< the fused cloud, body frame
+  std::vector<std::uint8_t> camera_id;  ///< per point: the index of the left camera of its pair
+  std::vector<CameraReport> cameras;    ///< per camera of the rig
+  std::vector<PairReport> pairs;        ///< per pair
+  std::vector<AzimuthInterval> blind;   ///< azimuths no running pair sees (1 degree resolution)
+  std::vector<cv::Mat> ranges;          ///< per pair: range image of the left view (empty when not run)
+  StageTimes times;
+  /// A camera was unusable.
+  bool degraded() const;
+};
+
+class DepthPipeline {
+ public:
+  /// Builds every pair's views and tables. Error: the config is invalid, the rig is not (checkRig), or a pair
+  /// cannot be built (the error names the pair).
+  static Result<DepthPipeline> build(const Rig& rig, const DepthPipelineConfig& cfg);
+
+  const Rig& rig() const noexcept { return rig_; }
+  const DepthPipelineConfig& config() const noexcept { return cfg_; }
+  const std::vector<VirtualPair>& pairs() const noexcept { return pairs_; }
+  /// Disparities a matcher must search (a multiple of 16) to reach min_range at the widest baseline.
+  int requiredDisparities() const;
+  /// Each pair's azimuth interval (its views' centre azimuth +- hfov / 2), degrees, in the order of pairs().
+  std::vector<AzimuthInterval> pairSectors() const;
+
+  /// One frame: images[i] is camera i's image (CV_8U grey or CV_8UC3 BGR; an empty Mat when it dropped out).
+  /// Never fails: unusable images are reported and their pairs skipped. Precondition: images.size() equals
+  /// the number of cameras.
+  DepthFrame process(const std::vector<cv::Mat>& images, StereoMatcher& matcher, const Clock* clock = nullptr) const;
+
+  /// The two rectified views of pair k from the frame's grey images (exposure-normalised when configured);
+  /// for tests and tools.
+  std::pair<cv::Mat, cv::Mat> rectify(std::size_t k, const std::vector<cv::Mat>& grey_images) const;
+
+ private:
+  DepthPipeline() = default;
+  cv::Mat view(const cv::Mat& source_level, const cv::Mat& map, const cv::Mat& valid) const;
+
+  Rig rig_;
+  DepthPipelineConfig cfg_;
+  std::vector<VirtualPair> pairs_;
+  Vec3 up_B_ = Vec3::UnitZ();
+};
+
+}  // namespace omnitopo::perception

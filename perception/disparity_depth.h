@@ -1,0 +1,59 @@
+#pragma once
+// From one pair's disparity to body-frame points, keeping only pixels that pass the confidence filter: a match,
+// the left-right check, enough texture, and a range within bounds (spec/perception.md STEREO-4, STEREO-5).
+
+#include <cstddef>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/frame.h"
+#include "core/result.h"
+#include "perception/virtual_pair.h"
+
+namespace omnitopo::perception {
+
+/// The confidence filter.
+struct ConfidenceConfig {
+  /// Match right to left as well and compare, whatever the matcher; otherwise trust a matcher that checks
+  /// itself (MatcherInfo::checks_left_right) and skip the check for one that does not.
+  bool two_way_check = false;
+  double lr_tolerance_px = 1.0;  ///< |d_left(u) - d_right(u - d)| allowed, pixels
+  double min_texture = 2.0;      ///< mean |horizontal gradient| over the block, grey levels per pixel
+  int texture_block = 7;         ///< odd block size of the texture measure, pixels
+  double min_range = 0.2;        ///< metres from the left view's centre
+  double max_range = 5.0;        ///< metres from the left view's centre
+  int point_step = 1;            ///< keep every step-th pixel along u and v (1: all)
+  /// Names the bad field.
+  Status validate() const;
+};
+
+/// Where every sampled pixel of a view went: each is counted exactly once (STEREO-5).
+struct PixelCounts {
+  std::size_t outside_view = 0;  ///< no source pixel in one of the two fisheye images
+  std::size_t no_match = 0;      ///< the matcher found none
+  std::size_t left_right = 0;    ///< failed the left-right check
+  std::size_t low_texture = 0;   ///< too little texture to trust
+  std::size_t out_of_range = 0;  ///< range outside [min_range, max_range]
+  std::size_t kept = 0;          ///< became a point
+  std::size_t total() const { return outside_view + no_match + left_right + low_texture + out_of_range + kept; }
+  PixelCounts& operator+=(const PixelCounts& o);
+};
+
+/// One pair's depth.
+struct PairDepth {
+  std::vector<Point3f> points_B;  ///< body frame, metres
+  cv::Mat range;                  ///< CV_32F, metres from the left centre per view pixel; 0 where filtered out
+  PixelCounts counts;
+};
+
+/// Mean absolute horizontal gradient of a CV_8U view over block x block windows (CV_32F).
+cv::Mat textureMap(const cv::Mat& view, int block);
+
+/// The points of one pair (STEREO-4): for a kept pixel (u, v) with disparity d, z = f b / d and
+/// p_B = c_left_B + R_B_V z ((u - cx) / f, (v - cy) / f, 1). `disparity_right` (null: no check here) is the
+/// right view's disparity for the two-way check; `texture` is textureMap of the left view.
+PairDepth depthFromDisparity(const VirtualPair& pair, const cv::Mat& disparity_left, const cv::Mat* disparity_right,
+                             const cv::Mat& texture, const ConfidenceConfig& cfg);
+
+}  // namespace omnitopo::perception
