@@ -45,6 +45,9 @@ std::vector<cv::Mat> frame(int i) {
 void runPipeline(benchmark::State& state, bool two_way) {
   DepthPipelineConfig cfg;
   cfg.confidence.two_way_check = two_way;
+  // The ITBT baseline is 0.29 m: reaching the default 0.2 m would take 208 disparities, and SGBM gives no depth
+  // in the first num_disparities columns of a 320 px view. 0.6 m takes 80 (OmniNxt's 0.14 m reaches 0.3 m with 64).
+  cfg.confidence.min_range = 0.6;
   const DepthPipeline pipe = DepthPipeline::build(itbt(), cfg).value();
   SgbmConfig sc;
   sc.num_disparities = pipe.requiredDisparities();
