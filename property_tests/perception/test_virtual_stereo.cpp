@@ -141,7 +141,11 @@ RC_GTEST_PROP(VirtualStereo, aPointLandsOnTheSameRowAndTheTablesAgreeWithTheMode
   const Result<VirtualPair> made = makeVirtualPair(rig, 0, 1, view);
   RC_ASSERT(made.ok());
   const VirtualPair& p = made.value();
-  RC_ASSERT(p.R_B_V.col(2).x() > 0.9);  // the views look along +x, between the cameras
+  // The views look perpendicular to the baseline, to the side both cameras face.
+  const Vec3 base_dir = (p.c_right_B - p.c_left_B).normalized();
+  const Vec3 axes = rig.cameras[0].T_B_C.linear().col(2) + rig.cameras[1].T_B_C.linear().col(2);
+  RC_ASSERT(std::abs(p.R_B_V.col(2).dot(base_dir)) < 1e-9);
+  RC_ASSERT(p.R_B_V.col(2).dot(axes) > 0.0);
   // A point seen by the left view at (u, v) and depth z: the right view sees it on row v, disparity f b / z.
   const double u = *real(2.0, view.width - 3.0), v = *real(2.0, view.height - 3.0), z = *real(0.3, 8.0);
   const Vec3 p_B = p.c_left_B + p.R_B_V * (z * p.rayV(u, v));
