@@ -17,6 +17,10 @@ PACKAGES=(
   libopencv-dev
   # simulator and application: world files, JSON output, command line, figures (and a font for their text)
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libcairo2-dev fonts-dejavu-core
+  # the ROS1 node, replay and export (harness/ros, app/ros): roscpp, librosbag, the message headers, the .msg files
+  # gencpp generates quadrotor_msgs and mavros_msgs from, roscore for the closed-loop test
+  libroscpp-dev librosbag-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
+  libstd-srvs-dev libtf2-msgs-dev ros-std-msgs ros-geometry-msgs python3-genmsg python3-gencpp ros-core
   # fuzzing (libFuzzer, ASan, UBSan) and the format and lint checks
   clang libclang-rt-14-dev clang-format clang-tidy
 )

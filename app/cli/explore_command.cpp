@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/bench/method_run.h"
+#include "app/cli/bag_commands.h"
 #include "app/cli/data_dir.h"
 #include "sim/builtin_worlds.h"
 
@@ -21,6 +22,7 @@ struct ExploreOptions {
   std::string out = "out/explore";
   std::string config;
   double max_sim_time = 0.0;
+  std::string bag;
 };
 
 [[noreturn]] void fail(const std::string& what) {
@@ -49,7 +51,7 @@ void runExplore(const ExploreOptions& o) {
     std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  t = %6.1f s  ", filled, "##############################", width - filled,
                  "", 100.0 * coverage, t);
   };
-  auto report = bench::runMethod(run, progress);
+  auto report = o.bag.empty() ? bench::runMethod(run, progress) : runExploreToBag(run, o.bag, progress);
   if (tty) std::fprintf(stderr, "\n");
   if (!report.ok()) fail(report.error().describe());
   const nlohmann::json& r = report.value();
@@ -78,6 +80,8 @@ void registerExploreCommands(CLI::App& app) {
   ex->add_option("--config", opts->config, "a run config YAML (sections sim, sensor, vehicle, explorer, ...)");
   ex->add_option("--max-sim-time", opts->max_sim_time, "stop after this many simulated seconds")
       ->check(CLI::PositiveNumber);
+  ex->add_option("--bag", opts->bag,
+                 "also write the run as a ROS bag (odometry, clouds, tf, setpoints, trajectory, markers; topo only)");
   ex->callback([opts] { runExplore(*opts); });
 
   CLI::App* worlds = app.add_subcommand("worlds", "list the built-in worlds and the data folder's worlds");

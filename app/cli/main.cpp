@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "app/cli/atsp_command.h"
+#include "app/cli/bag_commands.h"
 #include "app/cli/bench_command.h"
 #include "app/cli/demo_command.h"
 #include "app/cli/explore_command.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   omnitopo::cli::registerBenchCommand(app);
   omnitopo::cli::registerDemoCommand(app);
   omnitopo::cli::registerExploreCommands(app);
+  omnitopo::cli::registerReplayCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,5 +6,5 @@ add_library(omnitopo_explore STATIC
   run_report.cpp
   simulation.cpp
 )
-target_link_libraries(omnitopo_explore PUBLIC omnitopo_planner omnitopo_dense omnitopo_sim omnitopo_plot nlohmann_json::nlohmann_json
+target_link_libraries(omnitopo_explore PUBLIC omnitopo_harness omnitopo_planner omnitopo_dense omnitopo_sim omnitopo_plot nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)

@@ -8,79 +8,124 @@
 
 namespace omnitopo::explore {
 
-Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, sim::CoverageTracker& tracker,
-                           planner::ExplorationPolicy& policy, const RunConfig& cfg, const NodeCounts& counts,
-                           const ProgressFn& progress) {
-  if (Status s = cfg.validate(); !s) return s.error();
-  sim::DepthSensor sensor(cfg.sensor);
-  sim::Vehicle vehicle(cfg.vehicle, world.start);
-  RunRecord rec;
-  const double period = cfg.sensor.periodS();
-  const int substeps = std::max(1, static_cast<int>(std::ceil(period / cfg.sim.physics_step_s - 1e-9)));
-  const double dt = period / substeps;
-  double next_progress = 0.0;
-  Vec3 prev = world.start, prev_v = Vec3::Zero();
-  rec.min_clearance_m = gt.distance(world.start);
+namespace {
 
-  auto addProgress = [&](double t) {
-    ProgressRow row{t, tracker.coverage(), tracker.exploredVolumeM3(), vehicle.pathLength(), 0, 0};
-    if (counts) std::tie(row.waypoints, row.frontiers) = counts();
-    rec.progress.push_back(row);
-  };
+// The simulator behind the loop's two interfaces: its sensor captures each frame at the vehicle's true pose, and
+// its vehicle flies each command for one sensor period, checked against ground truth at every physics step.
+// Everything the report needs from the simulator's side (coverage, collisions, the flown motion) is kept here.
+class SimulatedDrone final : public harness::FrameSource, public harness::CommandSink {
+ public:
+  SimulatedDrone(const sim::World& world, const sim::GroundTruth& gt, sim::CoverageTracker& tracker,
+                 const RunConfig& cfg, const NodeCounts& counts, const ProgressFn& progress, RunRecord& rec)
+      : gt_(gt),
+        tracker_(tracker),
+        cfg_(cfg),
+        counts_(counts),
+        progress_(progress),
+        rec_(rec),
+        sensor_(cfg.sensor),
+        vehicle_(cfg.vehicle, world.start),
+        period_(cfg.sensor.periodS()),
+        substeps_(std::max(1, static_cast<int>(std::ceil(period_ / cfg.sim.physics_step_s - 1e-9)))),
+        dt_(period_ / substeps_),
+        prev_(world.start) {
+    rec_.min_clearance_m = gt.distance(world.start);
+  }
 
-  for (std::size_t frame_index = 0;; ++frame_index) {
-    const double t = static_cast<double>(frame_index) * period;
-    if (t > cfg.sim.max_sim_time_s) {
-      rec.timed_out = true;
-      break;
+  std::optional<Frame> next() override {
+    const double t = static_cast<double>(frame_index_) * period_;
+    if (t > cfg_.sim.max_sim_time_s) {
+      rec_.timed_out = true;
+      return std::nullopt;
     }
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = vehicle.position();
-    const Frame frame = sensor.capture(gt, pose, t, &tracker);
-    auto step = policy.step(frame);
-    if (!step.ok())
-      return Error{step.error().message, "frame " + std::to_string(frame_index) + ": " + step.error().where};
-    ++rec.iterations;
-    rec.timings.push_back(step.value().timing);
-    rec.peak_memory.graph = std::max(rec.peak_memory.graph, step.value().memory.graph);
-    rec.peak_memory.local_grid = std::max(rec.peak_memory.local_grid, step.value().memory.local_grid);
-    rec.flown.push_back(vehicle.position());
-    rec.sim_time_s = t;
-    if (t >= next_progress) {
-      addProgress(t);
-      next_progress += cfg.sim.progress_period_s;
-    }
-    if (progress) progress(t, tracker.coverage());
-    if (step.value().command.finished) {
-      rec.finished = true;
-      break;
-    }
-    const planner::Trajectory& traj = step.value().command.trajectory;
-    bool collided = false;
-    for (int k = 1; k <= substeps && !collided; ++k) {
-      const double tau = t + k * dt;
-      const sim::SegmentCheck check = vehicle.moveTo(gt, traj.position(tau));
-      rec.min_clearance_m = std::min(rec.min_clearance_m, check.min_clearance);
-      const Vec3 p = vehicle.position();
-      const Vec3 v = (p - prev) / dt;
-      rec.max_speed = std::max(rec.max_speed, v.norm());
-      rec.max_acc = std::max(rec.max_acc, ((v - prev_v) / dt).norm());
-      prev = p;
-      prev_v = v;
-      collided = check.collision;
-    }
-    if (collided) {
-      rec.sim_time_s = t + period;
-      break;
-    }
+    pose.translation() = vehicle_.position();
+    t_ = t;
+    ++frame_index_;
+    return sensor_.capture(gt_, pose, t, &tracker_);
   }
-  rec.collisions = vehicle.collisions();
-  rec.first_collision = vehicle.firstCollision();
-  rec.path_length_m = vehicle.pathLength();
-  rec.coverage = tracker.coverage();
-  rec.explored_volume_m3 = tracker.exploredVolumeM3();
-  rec.reachable_volume_m3 = tracker.reachableVolumeM3();
-  addProgress(rec.sim_time_s);
+
+  harness::SinkVerdict send(const Frame&, const planner::Step& step) override {
+    rec_.flown.push_back(vehicle_.position());
+    rec_.sim_time_s = t_;
+    if (t_ >= next_progress_) {
+      addProgress(t_);
+      next_progress_ += cfg_.sim.progress_period_s;
+    }
+    if (progress_) progress_(t_, tracker_.coverage());
+    if (step.command.finished) return harness::SinkVerdict::Continue;
+    const planner::Trajectory& traj = step.command.trajectory;
+    for (int k = 1; k <= substeps_; ++k) {
+      const sim::SegmentCheck check = vehicle_.moveTo(gt_, traj.position(t_ + k * dt_));
+      rec_.min_clearance_m = std::min(rec_.min_clearance_m, check.min_clearance);
+      const Vec3 p = vehicle_.position();
+      const Vec3 v = (p - prev_) / dt_;
+      rec_.max_speed = std::max(rec_.max_speed, v.norm());
+      rec_.max_acc = std::max(rec_.max_acc, ((v - prev_v_) / dt_).norm());
+      prev_ = p;
+      prev_v_ = v;
+      if (check.collision) {
+        rec_.sim_time_s = t_ + period_;
+        return harness::SinkVerdict::Stop;
+      }
+    }
+    return harness::SinkVerdict::Continue;
+  }
+
+  // The closing figures, after the loop.
+  void finish() {
+    rec_.collisions = vehicle_.collisions();
+    rec_.first_collision = vehicle_.firstCollision();
+    rec_.path_length_m = vehicle_.pathLength();
+    rec_.coverage = tracker_.coverage();
+    rec_.explored_volume_m3 = tracker_.exploredVolumeM3();
+    rec_.reachable_volume_m3 = tracker_.reachableVolumeM3();
+    addProgress(rec_.sim_time_s);
+  }
+
+ private:
+  void addProgress(double t) {
+    ProgressRow row{t, tracker_.coverage(), tracker_.exploredVolumeM3(), vehicle_.pathLength(), 0, 0};
+    if (counts_) std::tie(row.waypoints, row.frontiers) = counts_();
+    rec_.progress.push_back(row);
+  }
+
+  const sim::GroundTruth& gt_;
+  sim::CoverageTracker& tracker_;
+  const RunConfig& cfg_;
+  const NodeCounts& counts_;
+  const ProgressFn& progress_;
+  RunRecord& rec_;
+  sim::DepthSensor sensor_;
+  sim::Vehicle vehicle_;
+  const double period_;
+  const int substeps_;
+  const double dt_;
+  std::size_t frame_index_ = 0;
+  double t_ = 0.0;  // the stamp of the frame being flown
+  double next_progress_ = 0.0;
+  Vec3 prev_, prev_v_ = Vec3::Zero();
+};
+
+}  // namespace
+
+Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, sim::CoverageTracker& tracker,
+                           planner::ExplorationPolicy& policy, const RunConfig& cfg, const NodeCounts& counts,
+                           const ProgressFn& progress, harness::CommandSink* recorder) {
+  if (Status s = cfg.validate(); !s) return s.error();
+  RunRecord rec;
+  SimulatedDrone drone(world, gt, tracker, cfg, counts, progress, rec);
+  auto loop = [&]() -> Result<harness::LoopRecord> {
+    if (!recorder) return harness::runExplorationLoop(drone, policy, drone);
+    harness::TeeSink tee(drone, *recorder);
+    return harness::runExplorationLoop(drone, policy, tee);
+  }();
+  if (!loop.ok()) return loop.error();
+  rec.finished = loop.value().finished;
+  rec.iterations = loop.value().iterations;
+  rec.timings = std::move(loop.value().timings);
+  rec.peak_memory = loop.value().peak_memory;
+  drone.finish();
   return rec;
 }
 

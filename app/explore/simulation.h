@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/explore/run_config.h"
+#include "harness/exploration_loop.h"
 #include "planner/exploration_policy.h"
 #include "sim/coverage.h"
 #include "sim/world.h"
@@ -49,10 +50,12 @@ using NodeCounts = std::function<std::pair<std::size_t, std::size_t>()>;
 /// Called after each frame with the sim time and coverage (for a progress bar).
 using ProgressFn = std::function<void(double sim_time_s, double coverage)>;
 
-/// Runs `policy` in `world` until it finishes, collides or the time runs out. The tracker is filled (for
-/// plotting the observed area). Error when the policy rejects a frame.
+/// Runs `policy` in `world` until it finishes, collides or the time runs out: harness::runExplorationLoop over the
+/// simulated drone (its sensor the FrameSource, its vehicle the CommandSink). The tracker is filled (for plotting
+/// the observed area). `recorder`, when given, is sent every step too (a bag of the run). Error when the policy
+/// rejects a frame.
 Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, sim::CoverageTracker& tracker,
                            planner::ExplorationPolicy& policy, const RunConfig& cfg, const NodeCounts& counts,
-                           const ProgressFn& progress = {});
+                           const ProgressFn& progress = {}, harness::CommandSink* recorder = nullptr);
 
 }  // namespace omnitopo::explore
