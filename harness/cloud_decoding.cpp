@@ -37,9 +37,9 @@ Result<Axis> axisOf(const CloudView& c, const char* name) {
   const bool is_double = f->datatype == static_cast<std::uint8_t>(FieldType::Float64);
   const std::uint64_t end = std::uint64_t{f->offset} + (is_double ? 8u : 4u);
   if (end > c.point_step)
-    return Error{"offset " + std::to_string(f->offset) + " + size does not fit in point_step " +
-                     std::to_string(c.point_step),
-                 where};
+    return Error{
+        "offset " + std::to_string(f->offset) + " + size does not fit in point_step " + std::to_string(c.point_step),
+        where};
   return Axis{f->offset, is_double};
 }
 

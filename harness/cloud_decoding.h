@@ -14,14 +14,23 @@
 namespace omnitopo::harness {
 
 /// sensor_msgs/PointField datatype codes.
-enum class FieldType : std::uint8_t { Int8 = 1, Uint8 = 2, Int16 = 3, Uint16 = 4, Int32 = 5, Uint32 = 6, Float32 = 7, Float64 = 8 };
+enum class FieldType : std::uint8_t {
+  Int8 = 1,
+  Uint8 = 2,
+  Int16 = 3,
+  Uint16 = 4,
+  Int32 = 5,
+  Uint32 = 6,
+  Float32 = 7,
+  Float64 = 8
+};
 
 /// One sensor_msgs/PointField.
 struct CloudField {
   std::string name;
-  std::uint32_t offset = 0;    ///< bytes from the start of a point
-  std::uint8_t datatype = 0;   ///< a FieldType code
-  std::uint32_t count = 1;     ///< elements in the field
+  std::uint32_t offset = 0;   ///< bytes from the start of a point
+  std::uint8_t datatype = 0;  ///< a FieldType code
+  std::uint32_t count = 1;    ///< elements in the field
 };
 
 /// The parts of a sensor_msgs/PointCloud2 that say where the points are; data is not owned.

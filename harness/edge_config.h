@@ -21,7 +21,7 @@ struct EdgeConfig {
   std::string world_frame = "world";       ///< frame of the odometry, the setpoints and the markers
   std::string cloud_frame = "body";        ///< a cloud in another frame is a fault
   Eigen::Isometry3d T_B_S = Eigen::Isometry3d::Identity();  ///< the cloud's (sensor's) frame in the body frame
-  double setpoint_rate_hz = 50.0;                          ///< in [50, 100]
+  double setpoint_rate_hz = 50.0;                           ///< in [50, 100]
   double future_limit_s = 0.5;  ///< a cloud stamped this far after the newest odometry is refused (clocks differ)
   PairingConfig pairing;
   WatchdogConfig watchdog;

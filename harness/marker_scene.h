@@ -28,7 +28,7 @@ struct MarkerScene {
   std::vector<Vec3> waypoints, frontiers;
   std::vector<std::pair<Vec3, Vec3>> edges;
   Vec3 vehicle_W = Vec3::Zero();
-  std::vector<Vec3> fan_ends;  ///< one per descriptor sector, at its range along the sector's middle bearing
+  std::vector<Vec3> fan_ends;       ///< one per descriptor sector, at its range along the sector's middle bearing
   Eigen::AlignedBox3d grid_window;  ///< empty: no local grid
   std::vector<Vec3> grid_cells;     ///< centres of the cells the frame's points fall in inside the window
   double grid_resolution = 0.1;

@@ -110,6 +110,7 @@ PoseAtStamp OdometryBuffer::poseAt(double stamp_s, double future_limit_s) const 
   }
   out.kind = PoseAtStamp::Kind::Paired;
   out.T_W_B = interpolatePose(a.T_W_B, b.T_W_B, (stamp_s - a.stamp_s) / gap);
+  OMNITOPO_ENSURES("HARN-1", a.stamp_s < stamp_s && stamp_s < b.stamp_s && out.T_W_B.matrix().allFinite());
   return out;
 }
 

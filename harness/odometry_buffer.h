@@ -23,9 +23,9 @@ struct OdometrySample {
 
 /// How far a cloud's stamp may be from the odometry it is paired with.
 struct PairingConfig {
-  double max_gap_s = 0.1;    ///< two samples around the stamp further apart than this are no basis to interpolate
-  double tolerance_s = 0.02; ///< a stamp outside the samples is paired with the nearest one this near, seconds
-  double history_s = 2.0;    ///< samples older than this (behind the newest) are dropped, seconds
+  double max_gap_s = 0.1;     ///< two samples around the stamp further apart than this are no basis to interpolate
+  double tolerance_s = 0.02;  ///< a stamp outside the samples is paired with the nearest one this near, seconds
+  double history_s = 2.0;     ///< samples older than this (behind the newest) are dropped, seconds
   /// Names the bad field.
   Status validate() const;
 };

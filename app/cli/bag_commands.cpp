@@ -79,12 +79,9 @@ class ReplayRecord final : public harness::CommandSink {
     return harness::SinkVerdict::Continue;
   }
   void addProgress() {
-    explore::ProgressRow row{rec_.sim_time_s,
-                             tracker_ ? tracker_->coverage() : 0.0,
-                             tracker_ ? tracker_->exploredVolumeM3() : 0.0,
-                             rec_.path_length_m,
-                             explorer_.graph().waypointCount(),
-                             explorer_.graph().frontierCount()};
+    explore::ProgressRow row{
+        rec_.sim_time_s,    tracker_ ? tracker_->coverage() : 0.0, tracker_ ? tracker_->exploredVolumeM3() : 0.0,
+        rec_.path_length_m, explorer_.graph().waypointCount(),     explorer_.graph().frontierCount()};
     rec_.progress.push_back(row);
   }
 
@@ -108,7 +105,8 @@ struct ReplayOptions {
 };
 
 void runReplay(ReplayOptions o) {
-  auto rc = o.config.empty() ? Result<explore::RunConfig>(explore::defaultRunConfig()) : explore::loadRunConfig(o.config);
+  auto rc =
+      o.config.empty() ? Result<explore::RunConfig>(explore::defaultRunConfig()) : explore::loadRunConfig(o.config);
   if (!rc.ok()) fail("replay", rc.error().describe());
   explore::RunConfig cfg = rc.value();
   cfg.setSeed(o.seed);
@@ -154,10 +152,14 @@ void runReplay(ReplayOptions o) {
     report.erase("reachable_volume_m3");
   }
   const harness::BagFrames& src = *source.value();
-  report["replay"] = {{"bag", o.bag},           {"odometry", src.odometry()}, {"clouds", src.clouds()},
-                      {"paired", src.paired()}, {"refused", src.refused()}};
-  Status written = scored ? explore::writeRunFiles(o.out, report, rec, scored->world, *scored->gt, *scored->tracker, policy)
-                          : explore::writeCommonRunFiles(o.out, report, rec, name, policy.name());
+  report["replay"] = {{"bag", o.bag},
+                      {"odometry", src.odometry()},
+                      {"clouds", src.clouds()},
+                      {"paired", src.paired()},
+                      {"refused", src.refused()}};
+  Status written =
+      scored ? explore::writeRunFiles(o.out, report, rec, scored->world, *scored->gt, *scored->tracker, policy)
+             : explore::writeCommonRunFiles(o.out, report, rec, name, policy.name());
   if (!written) fail("replay", written.error().describe());
   std::printf("%s: %zu frames of %zu clouds (%zu refused), %s, %zu waypoints, median %.3f ms/iteration -> %s\n",
               o.bag.c_str(), rec.iterations, src.clouds(), src.refused(), rec.finished ? "finished" : "not finished",
@@ -170,7 +172,8 @@ void registerReplayCommand(CLI::App& app) {
   auto o = std::make_shared<ReplayOptions>();
   o->edge.odom_topic = "/odom";
   o->edge.cloud_topic = "/cloud";
-  CLI::App* c = app.add_subcommand("replay", "run the planner on a recorded bag (odometry + clouds), deterministically");
+  CLI::App* c =
+      app.add_subcommand("replay", "run the planner on a recorded bag (odometry + clouds), deterministically");
   c->add_option("bag", o->bag, "the bag")->required();
   c->add_option("--out", o->out, "output directory: report.json, progress.csv, coverage.png, map.png")
       ->capture_default_str();

@@ -8,12 +8,12 @@
 #include <mutex>
 #include <thread>
 
-#include <nlohmann/json.hpp>
 #include <quadrotor_msgs/PositionCommand.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
+#include <nlohmann/json.hpp>
 
 #include "app/ros/drone_sim.h"
 #include "harness/ros/conversions.h"
@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
   clock_pub.publish(clk);
   // Wait (wall time) for the node: its subscriptions to odometry and clouds, and its setpoints' publisher.
   const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(60.0);
-  while (ros::ok() && (odom_pub.getNumSubscribers() == 0 || cloud_pub.getNumSubscribers() == 0 ||
-                       cmd_sub.getNumPublishers() == 0)) {
+  while (ros::ok() &&
+         (odom_pub.getNumSubscribers() == 0 || cloud_pub.getNumSubscribers() == 0 || cmd_sub.getNumPublishers() == 0)) {
     if (ros::WallTime::now() > wait_until) {
       ROS_FATAL("fake_drone: no node subscribed to odom and cloud within 60 s");
       return 1;

@@ -51,8 +51,9 @@ Result<NodePlanner> makeNodePlanner(const PlannerParams& p) {
   out.status = [explorer](nlohmann::json& j) {
     const TopoGraph& g = explorer->graph();
     const planner::ExplorerStats& st = explorer->stats();
-    j["graph"] = {{"waypoints", g.waypointCount()}, {"frontiers", g.frontierCount()}, {"edges", g.edgeCount()},
-                  {"visits", st.visits},           {"replans", st.replans},          {"atsp_calls", st.atsp_calls}};
+    j["graph"] = {{"waypoints", g.waypointCount()}, {"frontiers", g.frontierCount()},
+                  {"edges", g.edgeCount()},         {"visits", st.visits},
+                  {"replans", st.replans},          {"atsp_calls", st.atsp_calls}};
     j["iterations"] = st.iterations;
     j["memory_bytes"] = {{"graph", g.bytes()}};
   };

@@ -18,7 +18,7 @@ namespace omnitopo::app_ros {
 
 /// The planner's part of the node's parameters.
 struct PlannerParams {
-  std::string config_file;      ///< a run config YAML (its explorer sections are used); empty: the defaults
+  std::string config_file;  ///< a run config YAML (its explorer sections are used); empty: the defaults
   std::optional<Vec3> bounds_min, bounds_max;  ///< the flight volume, world frame; both or neither
   std::optional<double> v_max, a_max;          ///< override the config's limits, m/s and m/s²
   std::optional<double> vehicle_radius;        ///< metres: the local planner's certificate
@@ -29,8 +29,8 @@ struct PlannerParams {
 struct NodePlanner {
   std::unique_ptr<planner::ExplorationPolicy> policy;
   std::function<void(nlohmann::json&)> status;  ///< adds the graph's counts and the planner's statistics
-  harness::SceneFn scene;                        ///< adds the graph, the descriptor and the local grid
-  double sensor_period_s = 0.1;                  ///< the run config's sensor period
+  harness::SceneFn scene;                       ///< adds the graph, the descriptor and the local grid
+  double sensor_period_s = 0.1;                 ///< the run config's sensor period
 };
 
 /// Error naming the parameter or the config file's line.

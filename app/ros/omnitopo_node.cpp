@@ -14,8 +14,7 @@
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--help") == 0) {
-      std::printf("omnitopo_node: parameters (private namespace)\n%s",
-                  omnitopo::app_ros::describeNodeParams().c_str());
+      std::printf("omnitopo_node: parameters (private namespace)\n%s", omnitopo::app_ros::describeNodeParams().c_str());
       return 0;
     }
   ros::init(argc, argv, "omnitopo_node");

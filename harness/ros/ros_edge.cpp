@@ -24,9 +24,8 @@ RosEdge::RosEdge(ros::NodeHandle& nh, ros::NodeHandle& pnh, const EdgeConfig& cf
       buffer_(cfg.pairing) {
   const auto hints = ros::TransportHints().tcpNoDelay();
   odom_sub_ = nh.subscribe(cfg.odom_topic, 200, &RosEdge::onOdometry, this, hints);
-  cloud_sub_ = cfg.cloud_type == "PointCloud"
-                   ? nh.subscribe(cfg.cloud_topic, 10, &RosEdge::onCloud1, this, hints)
-                   : nh.subscribe(cfg.cloud_topic, 10, &RosEdge::onCloud2, this, hints);
+  cloud_sub_ = cfg.cloud_type == "PointCloud" ? nh.subscribe(cfg.cloud_topic, 10, &RosEdge::onCloud1, this, hints)
+                                              : nh.subscribe(cfg.cloud_topic, 10, &RosEdge::onCloud2, this, hints);
   cmd_pub_ = pnh.advertise<quadrotor_msgs::PositionCommand>("position_cmd", 10);
   target_pub_ = pnh.advertise<mavros_msgs::PositionTarget>("setpoint_raw", 10);
   path_pub_ = pnh.advertise<nav_msgs::Path>("trajectory", 1, true);
@@ -96,8 +95,8 @@ void RosEdge::onCloud(const std_msgs::Header& header, Result<DecodedCloud> decod
   if (!time_) return;  // no odometry yet: nothing to pair with
   const double now = nowNode();
   if (header.frame_id != cfg_.cloud_frame) {
-    supervisor_.fault(Fault::UnexpectedFrame, "cloud in frame '" + header.frame_id + "', expected '" + cfg_.cloud_frame + "'",
-                      now);
+    supervisor_.fault(Fault::UnexpectedFrame,
+                      "cloud in frame '" + header.frame_id + "', expected '" + cfg_.cloud_frame + "'", now);
     publishSetpoint(now);
     ready_cv_.notify_all();
     return;
@@ -141,9 +140,8 @@ void RosEdge::tryPending() {
 std::optional<Frame> RosEdge::next() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    ready_cv_.wait_for(lock, std::chrono::milliseconds(100), [&] {
-      return shutdown_ || terminal() || (ready_ && supervisor_.mode() == Mode::Exploring);
-    });
+    ready_cv_.wait_for(lock, std::chrono::milliseconds(100),
+                       [&] { return shutdown_ || terminal() || (ready_ && supervisor_.mode() == Mode::Exploring); });
     if (shutdown_ || terminal() || !ros::ok()) return std::nullopt;
     if (!ready_ || supervisor_.mode() != Mode::Exploring) {
       // Paused or idle: frames are not planned on, and not kept for later.
@@ -263,8 +261,12 @@ nlohmann::json RosEdge::status() {
     if (auto f = supervisor_.lastFault()) j["fault"] = faultName(*f);
     const EdgeCounters& c = counters_;
     j["odometry"] = {{"received", c.odometry}, {"rejected", c.odometry_rejected}};
-    j["clouds"] = {{"received", c.clouds},       {"paired", c.paired},         {"refused", c.refused},
-                   {"dropped", c.dropped},       {"seq_gaps", c.seq_gaps},     {"decode_errors", c.decode_errors},
+    j["clouds"] = {{"received", c.clouds},
+                   {"paired", c.paired},
+                   {"refused", c.refused},
+                   {"dropped", c.dropped},
+                   {"seq_gaps", c.seq_gaps},
+                   {"decode_errors", c.decode_errors},
                    {"non_finite_points", c.non_finite_points}};
     j["planned"] = c.planned;
     j["setpoints"] = c.setpoints;

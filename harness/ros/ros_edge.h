@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
+#include <nlohmann/json.hpp>
 
 #include "harness/edge_config.h"
 #include "harness/exploration_loop.h"
@@ -65,11 +65,11 @@ class RosEdge final : public FrameSource, public CommandSink {
   bool onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onPause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
-  double nowNode() const;                 // with mutex_ held, time base set
-  void publishSetpoint(double now);       // with mutex_ held
-  void reportAlarm();                     // with mutex_ held
+  double nowNode() const;            // with mutex_ held, time base set
+  void publishSetpoint(double now);  // with mutex_ held
+  void reportAlarm();                // with mutex_ held
   void publishStatus();
-  bool terminal() const;                  // with mutex_ held
+  bool terminal() const;  // with mutex_ held
 
   EdgeConfig cfg_;
   StatusFn status_fn_;

@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(cloud_decoding omnitopo_harness)

@@ -1,0 +1,22 @@
+# property_tests/harness: the edge to a vehicle, without ROS (pairing, decoding, watchdogs, the loop), then the
+# ROS adapter (message md5sums) and the closed loop over ROS.
+foreach(name supervisor odometry_buffer cloud_decoding exploration_loop)
+  add_executable(test_harness_${name} test_${name}.cpp)
+  target_link_libraries(test_harness_${name} PRIVATE omnitopo_harness rapidcheck rapidcheck_gtest GTest::gtest_main)
+  gtest_discover_tests(test_harness_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "RC_PARAMS=max_success=300")
+endforeach()
+
+# ROS1 message headers build as C++17 only.
+add_executable(test_harness_ros_messages test_ros_messages.cpp)
+target_link_libraries(test_harness_ros_messages PRIVATE omnitopo_ros GTest::gtest_main)
+set_target_properties(test_harness_ros_messages PROPERTIES CXX_STANDARD 17)
+gtest_discover_tests(test_harness_ros_messages DISCOVERY_TIMEOUT 60)
+
+# The closed loop: roscore on 127.0.0.1 and a free port, fake_drone and omnitopo_node explore maze_6x6 on sim time
+# at 4x the wall clock; prints latency, message counts, the node's CPU share and peak RSS, and the in-process run's
+# coverage for comparison.
+add_test(NAME closed_loop_maze_6x6
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop.py --node $<TARGET_FILE:omnitopo_node>
+          --drone $<TARGET_FILE:fake_drone> --cli $<TARGET_FILE:omnitopo> --world ${OMNITOPO_DATA_DIR}/worlds/maze_6x6.yaml
+          --rate-factor 4)
+set_tests_properties(closed_loop_maze_6x6 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
