@@ -47,8 +47,9 @@ RC_GTEST_PROP(CloudDecoding, readsAnyLayoutAndCountsEveryPoint, ()) {
   for (std::uint32_t r = 0; r < c.height; ++r)
     for (std::uint32_t i = 0; i < c.width; ++i) {
       const bool hole = *rc::gen::inRange(0, 10) == 0;
-      Point3f p(*rc::gen::inRange(-500, 500) * 0.01F, *rc::gen::inRange(-500, 500) * 0.01F,
-                *rc::gen::inRange(-500, 500) * 0.01F);
+      Point3f p(static_cast<float>(*rc::gen::inRange(-500, 500)) * 0.01F,
+                static_cast<float>(*rc::gen::inRange(-500, 500)) * 0.01F,
+                static_cast<float>(*rc::gen::inRange(-500, 500)) * 0.01F);
       if (hole) p.y() = NAN;
       const std::size_t base = static_cast<std::size_t>(r) * c.row_step + static_cast<std::size_t>(i) * c.point_step;
       for (int a = 0; a < 3; ++a) {
