@@ -17,6 +17,7 @@ constexpr double kPeriod = 0.02;  // 50 Hz setpoints
 struct Flight {
   Supervisor sup{WatchdogConfig{}};
   planner::Trajectory traj = planner::Trajectory::restToRest({Vec3(0, 0, 1), Vec3(20, 0, 1)}, 0.0, 1.0, 2.0).value();
+  int k = 0;  // ticks so far: t is k periods, not a sum of periods (its rounding would move the timeouts)
   double t = 0.0;
   Flight() {
     sup.odometry(0.0, Vec3(0, 0, 1));
@@ -26,7 +27,7 @@ struct Flight {
   }
   // Ticks with fresh inputs (the vehicle 0.05 m behind its setpoint) until time `until`.
   void flyUntil(double until) {
-    for (; t + kPeriod <= until + 1e-12; t += kPeriod) {
+    for (; t + kPeriod <= until + 1e-12; t = ++k * kPeriod) {
       sup.odometry(t, traj.position(t) - Vec3(0.05, 0, 0));
       sup.cloud(t);
       auto sp = sup.tick(t);
@@ -69,19 +70,19 @@ TEST(Watchdog, staleOdometryHoldsAtTheLastMeasuredPositionWithinOnePeriod) {
   f.flyUntil(2.0);
   const Vec3 last = f.measured();
   const double last_odom = f.t - kPeriod;
-  // No more odometry: clouds keep coming. The first tick past the timeout holds.
+  const double timeout = WatchdogConfig{}.odometry_timeout_s;
+  // No more odometry: clouds keep coming. Ticks up to the timeout fly on; the first tick past it holds.
   double t = f.t;
-  for (; t - last_odom <= WatchdogConfig{}.odometry_timeout_s + 1e-12; t += kPeriod) {
+  for (int k = f.k;; ++k) {
+    t = k * kPeriod;
     f.sup.cloud(t);
     auto sp = f.sup.tick(t);
     ASSERT_TRUE(sp.has_value());
-    ASSERT_FALSE(sp->hover) << "held before the timeout";
+    if (sp->hover) break;
+    ASSERT_LE(t - last_odom, timeout + 1e-9) << "flew on past the timeout";
   }
-  f.sup.cloud(t);
-  auto sp = f.sup.tick(t);
-  ASSERT_TRUE(sp.has_value());
-  EXPECT_TRUE(sp->hover);
-  EXPECT_LE(t - last_odom, WatchdogConfig{}.odometry_timeout_s + kPeriod + 1e-9);
+  EXPECT_GE(t - last_odom, timeout - 1e-9) << "held before the timeout";
+  EXPECT_LE(t - last_odom, timeout + kPeriod + 1e-9) << "held later than one period after the timeout";
   expectHold(f, t, last, Fault::StaleOdometry);
 }
 
@@ -89,17 +90,22 @@ TEST(Watchdog, staleOdometryHoldsAtTheLastMeasuredPositionWithinOnePeriod) {
 TEST(Watchdog, staleCloudsHold) {
   Flight f;
   f.flyUntil(1.0);
-  double t = f.t;
   const double last_cloud = f.t - kPeriod;
+  const double timeout = WatchdogConfig{}.cloud_timeout_s;
+  // Odometry keeps coming, clouds do not: the hold is where the vehicle was measured at the tick that held.
+  double t = f.t;
   Vec3 last;
-  for (; t - last_cloud <= WatchdogConfig{}.cloud_timeout_s + 1e-12; t += kPeriod) {
+  for (int k = f.k;; ++k) {
+    t = k * kPeriod;
     last = f.traj.position(t);
     f.sup.odometry(t, last);
-    ASSERT_FALSE(f.sup.tick(t)->hover);
+    auto sp = f.sup.tick(t);
+    ASSERT_TRUE(sp.has_value());
+    if (sp->hover) break;
+    ASSERT_LE(t - last_cloud, timeout + 1e-9) << "flew on past the timeout";
   }
-  last = f.traj.position(t);
-  f.sup.odometry(t, last);
-  EXPECT_TRUE(f.sup.tick(t)->hover);
+  EXPECT_GE(t - last_cloud, timeout - 1e-9) << "held before the timeout";
+  EXPECT_LE(t - last_cloud, timeout + kPeriod + 1e-9) << "held later than one period after the timeout";
   expectHold(f, t, last, Fault::StaleCloud);
 }
 
