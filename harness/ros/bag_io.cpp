@@ -134,7 +134,10 @@ std::optional<Frame> RosBagFrames::next() {
       continue;
     }
     ++clouds_;
-    if (!time_ || header.frame_id != cfg_.cloud_frame || !decoded->ok()) {
+    // A cloud may come before the odometry of its stamp (a bag orders messages of one stamp by connection, not
+    // as they were written): it sets the time origin as odometry would, and waits for that odometry.
+    if (!time_) time_ = TimeBase::at(header.stamp);
+    if (header.frame_id != cfg_.cloud_frame || !decoded->ok()) {
       ++refused_;
       continue;
     }
@@ -191,10 +194,10 @@ SinkVerdict RosBagWriter::send(const Frame& frame, const planner::Step& step) {
     const double ts = frame.stamp_s + k / rate_hz_;
     Setpoint sp;
     sp.t_s = ts;
-    sp.p_W = traj.position(ts);
-    sp.v_W = traj.velocity(ts);
-    sp.a_W = traj.acceleration(ts);
-    sp.hover = step.command.finished;
+    sp.hover = step.command.finished;  // finished: a hold at the trajectory's end, as the node holds
+    sp.p_W = sp.hover ? traj.endPosition() : traj.position(ts);
+    sp.v_W = sp.hover ? Vec3::Zero() : traj.velocity(ts);
+    sp.a_W = sp.hover ? Vec3::Zero() : traj.acceleration(ts);
     sp.trajectory_id = trajectory_id_;
     bag_.write("/omnitopo/position_cmd", time_.toRos(ts), ros1::positionCommandOf(sp, time_, "world"));
     bag_.write("/omnitopo/setpoint_raw", time_.toRos(ts), ros1::positionTargetOf(sp, time_));
