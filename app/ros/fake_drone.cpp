@@ -3,10 +3,18 @@
 // follows the setpoints it receives (quadrotor_msgs/PositionCommand) with a tracking lag. It ends when the node's
 // status says it finished or holds, when the vehicle collides or the time runs out, and writes what the
 // simulator measured (coverage, collisions, path) with the node's last status to ~result as JSON.
+// ~fault injects one watchdog case at sim time ~fault_at_s (stale_odometry, stale_clouds: stop publishing them;
+// nan_pose, time_back: one odometry message with a NaN position or stamped 1 s back; wrong_frame: one cloud in
+// another frame), and the result says what the setpoints did after it.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <deque>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <quadrotor_msgs/PositionCommand.h>
 #include <ros/ros.h>
@@ -26,8 +34,59 @@ struct Inbox {
   bool have_setpoint = false;
   omnitopo::Vec3 p = omnitopo::Vec3::Zero(), v = omnitopo::Vec3::Zero();
   std::size_t setpoints = 0;
+  std::vector<double> stamps_s;  // sim time of each setpoint received, in arrival order
   nlohmann::json status;
+  // After a fault was injected: every setpoint received, in arrival order.
+  bool recording = false;
+  struct Received {
+    double stamp_s;
+    omnitopo::Vec3 p, v, a, vehicle;  // vehicle: where the simulated vehicle was when it arrived
+  };
+  std::vector<Received> after_fault;
+  omnitopo::Vec3 vehicle = omnitopo::Vec3::Zero();
 };
+
+enum class FaultKind { None, StaleOdometry, StaleClouds, NanPose, TimeBack, WrongFrame };
+
+bool faultOf(const std::string& name, FaultKind& out) {
+  const std::pair<const char*, FaultKind> kinds[] = {{"", FaultKind::None},
+                                                     {"stale_odometry", FaultKind::StaleOdometry},
+                                                     {"stale_clouds", FaultKind::StaleClouds},
+                                                     {"nan_pose", FaultKind::NanPose},
+                                                     {"time_back", FaultKind::TimeBack},
+                                                     {"wrong_frame", FaultKind::WrongFrame}};
+  for (const auto& [n, k] : kinds)
+    if (name == n) {
+      out = k;
+      return true;
+    }
+  return false;
+}
+
+// What the setpoints did after the fault: hovers (zero velocity and acceleration) from some setpoint on, all at
+// one point, and whether that point is a position the drone published as odometry (the measured position).
+nlohmann::json faultFigures(const std::vector<Inbox::Received>& after, const std::deque<omnitopo::Vec3>& published,
+                            double injected_at, double origin_s) {
+  nlohmann::json j;
+  std::size_t first_hover = after.size();
+  for (std::size_t i = after.size(); i-- > 0;) {
+    if (!(after[i].v.isZero() && after[i].a.isZero() && after[i].p == after.back().p)) break;
+    first_hover = i;
+  }
+  j["injected_at_s"] = injected_at;
+  j["setpoints_after"] = after.size();
+  j["flying_setpoints_after"] = first_hover;
+  j["hover_setpoints"] = after.size() - first_hover;
+  if (first_hover == after.size()) return j;
+  const Inbox::Received& h = after[first_hover];
+  j["hold"] = {h.p.x(), h.p.y(), h.p.z()};
+  j["first_hover_stamp_s"] = h.stamp_s - origin_s;
+  j["vehicle_to_hold_m"] = (h.vehicle - h.p).norm();
+  bool measured = false;
+  for (const omnitopo::Vec3& q : published) measured |= q == h.p;
+  j["hold_is_a_measured_position"] = measured;
+  return j;
+}
 
 template <class T>
 T param(ros::NodeHandle& pnh, const std::string& name, T fallback) {
@@ -50,6 +109,16 @@ int main(int argc, char** argv) {
   const std::string result_path = param<std::string>(pnh, "result", "");
   const std::string status_topic = param<std::string>(pnh, "node_status", "/omnitopo_node/status");
   const std::string command_topic = param<std::string>(pnh, "setpoint_topic", "/omnitopo_node/position_cmd");
+  FaultKind fault = FaultKind::None;
+  const std::string fault_name = param<std::string>(pnh, "fault", "");
+  if (!faultOf(fault_name, fault)) {
+    ROS_FATAL("fake_drone: ~fault must be stale_odometry, stale_clouds, nan_pose, time_back or wrong_frame, not '%s'",
+              fault_name.c_str());
+    return 1;
+  }
+  const double fault_at = param<double>(pnh, "fault_at_s", 20.0);
+  // Once the node holds or finishes, the drone runs this much longer (sim time) to see the setpoints stay put.
+  const double linger = param<double>(pnh, "linger_s", 1.0);
   auto created = omnitopo::app_ros::DroneSim::create(cfg);
   if (!created.ok()) {
     ROS_FATAL("fake_drone: %s", created.error().describe().c_str());
@@ -76,6 +145,12 @@ int main(int argc, char** argv) {
         inbox.v = omnitopo::Vec3(m->velocity.x, m->velocity.y, m->velocity.z);
         inbox.have_setpoint = true;
         ++inbox.setpoints;
+        inbox.stamps_s.push_back(m->header.stamp.toSec());
+        if (inbox.recording) {
+          const auto vec = [](const geometry_msgs::Vector3& x) { return omnitopo::Vec3(x.x, x.y, x.z); };
+          inbox.after_fault.push_back(
+              {m->header.stamp.toSec(), inbox.p, vec(m->velocity), vec(m->acceleration), inbox.vehicle});
+        }
       },
       ros::VoidConstPtr(), hints);
   auto status_sub = nh.subscribe<std_msgs::String>(status_topic, 10, [&](const std_msgs::String::ConstPtr& m) {
@@ -109,16 +184,48 @@ int main(int argc, char** argv) {
   std::string end = "time out";
   const ros::WallTime wall_start = ros::WallTime::now();
   double t = 0.0;
+  double end_at = std::numeric_limits<double>::infinity();
+  bool injected = false, odometry_on = true, clouds_on = true;
+  std::deque<omnitopo::Vec3> published;  // the positions of the last 10 s of odometry
   for (long k = 0; ros::ok(); ++k) {
     t = static_cast<double>(k) * dt;
-    if (t > max_sim_time) break;
+    if (t > max_sim_time || t >= end_at) break;
     clk.clock = time.toRos(t);
     clock_pub.publish(clk);
     omnitopo::harness::OdometrySample s;
     s.stamp_s = t;
     s.T_W_B.translation() = sim.position();
     s.v_W = sim.velocity();
-    odom_pub.publish(omnitopo::harness::ros1::odometryOf(s, time, "world", "body"));
+    bool bad_frame = false;
+    if (fault != FaultKind::None && !injected && t >= fault_at) {
+      injected = true;
+      std::lock_guard<std::mutex> lock(inbox.m);
+      inbox.recording = true;
+      switch (fault) {
+        case FaultKind::StaleOdometry: odometry_on = false; break;
+        case FaultKind::StaleClouds: clouds_on = false; break;
+        case FaultKind::NanPose: {
+          omnitopo::harness::OdometrySample bad = s;
+          bad.T_W_B.translation().x() = std::numeric_limits<double>::quiet_NaN();
+          odom_pub.publish(omnitopo::harness::ros1::odometryOf(bad, time, "world", "body"));
+          break;
+        }
+        case FaultKind::TimeBack: {
+          omnitopo::harness::OdometrySample back = s;
+          back.stamp_s = t - 1.0;
+          odom_pub.publish(omnitopo::harness::ros1::odometryOf(back, time, "world", "body"));
+          break;
+        }
+        case FaultKind::WrongFrame: bad_frame = true; break;
+        case FaultKind::None: break;
+      }
+      ROS_INFO("fake_drone: injected %s at sim %.2f s", fault_name.c_str(), t);
+    }
+    if (odometry_on) {
+      odom_pub.publish(omnitopo::harness::ros1::odometryOf(s, time, "world", "body"));
+      published.push_back(s.T_W_B.translation());
+      if (published.size() > static_cast<std::size_t>(10.0 / dt)) published.pop_front();
+    }
     tf2_msgs::TFMessage tf;
     geometry_msgs::TransformStamped tr;
     tr.header.stamp = clk.clock;
@@ -134,9 +241,11 @@ int main(int argc, char** argv) {
     if (k % (200 * substeps) == 0)
       ROS_INFO("fake_drone: sim %.0f s, wall %.0f s, coverage %.1f %%", t, (ros::WallTime::now() - wall_start).toSec(),
                100.0 * sim.coverage());
-    if (k % substeps == 0) {
-      cloud_pub.publish(omnitopo::harness::ros1::cloudOf(sim.capture(t), clk.clock, "body"));
+    if (k % substeps == 0 && clouds_on) {
+      cloud_pub.publish(omnitopo::harness::ros1::cloudOf(sim.capture(t), clk.clock, bad_frame ? "camera" : "body"));
       ++clouds;
+    } else if (bad_frame) {
+      cloud_pub.publish(omnitopo::harness::ros1::cloudOf(sim.capture(t), clk.clock, "camera"));
     }
     // Pace: sim time runs rate_factor times faster than the wall clock.
     const ros::WallTime due = wall_start + ros::WallDuration((t + dt) / rate_factor);
@@ -145,15 +254,17 @@ int main(int argc, char** argv) {
       std::lock_guard<std::mutex> lock(inbox.m);
       if (inbox.have_setpoint) sim.setSetpoint(inbox.p, inbox.v);
       const std::string mode = inbox.status.is_object() ? inbox.status.value("mode", "") : "";
-      if (mode == "finished" || mode == "holding" || mode == "stopped") {
+      if ((mode == "finished" || mode == "holding" || mode == "stopped") && !std::isfinite(end_at)) {
         end = mode;
-        break;
+        end_at = t + linger;
       }
     }
     if (!sim.step()) {
       end = "collision";
       break;
     }
+    std::lock_guard<std::mutex> lock(inbox.m);
+    inbox.vehicle = sim.position();
   }
   const double wall = (ros::WallTime::now() - wall_start).toSec();
   nlohmann::json r;
@@ -161,6 +272,20 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(inbox.m);
     r["node_status"] = inbox.status;
     r["setpoints_received"] = inbox.setpoints;
+    // The setpoints' rate on the node's clock (sim time), from their stamps.
+    std::vector<double> gaps;
+    for (std::size_t i = 1; i < inbox.stamps_s.size(); ++i) gaps.push_back(inbox.stamps_s[i] - inbox.stamps_s[i - 1]);
+    if (!gaps.empty()) {
+      std::sort(gaps.begin(), gaps.end());
+      r["setpoint_gap_ms"] = {{"median", 1e3 * gaps[gaps.size() / 2]},
+                              {"p99", 1e3 * gaps[std::min(gaps.size() - 1, gaps.size() * 99 / 100)]},
+                              {"max", 1e3 * gaps.back()}};
+      r["setpoint_rate_hz"] = static_cast<double>(gaps.size()) / (inbox.stamps_s.back() - inbox.stamps_s.front());
+    }
+    if (fault != FaultKind::None) {
+      r["fault"] = faultFigures(inbox.after_fault, published, fault_at, origin.toSec());
+      r["fault"]["kind"] = fault_name;
+    }
   }
   r["end"] = end;
   r["finished"] = end == "finished";

@@ -205,11 +205,18 @@ void RosEdge::shutdown() {
 }
 
 void RosEdge::onTimer(const ros::TimerEvent&) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!time_) return;
-  const Mode before = supervisor_.mode();
-  publishSetpoint(nowNode());
-  if (supervisor_.mode() != before) ready_cv_.notify_all();
+  bool changed = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!time_) return;
+    const Mode before = supervisor_.mode();
+    publishSetpoint(nowNode());
+    if (supervisor_.mode() != before) ready_cv_.notify_all();
+    changed = supervisor_.mode() != status_mode_;
+  }
+  // A mode the status has not said yet (a watchdog fired, or a fault in a callback, once the loop has stopped
+  // sending): said now, without the planner's figures, which are the loop thread's to read.
+  if (changed) publishStatus(false);
 }
 
 bool RosEdge::onStart(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -253,10 +260,11 @@ nlohmann::json percentiles(std::vector<double> v) {
 }
 }  // namespace
 
-nlohmann::json RosEdge::status() {
+nlohmann::json RosEdge::status(bool planner_figures) {
   nlohmann::json j;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    status_mode_ = supervisor_.mode();
     j["mode"] = modeName(supervisor_.mode());
     if (auto f = supervisor_.lastFault()) j["fault"] = faultName(*f);
     const EdgeCounters& c = counters_;
@@ -274,13 +282,13 @@ nlohmann::json RosEdge::status() {
     j["latency_ms"] = percentiles(c.latency_ms);
     j["plan_ms"] = percentiles(c.plan_ms);
   }
-  if (status_fn_) status_fn_(j);
+  if (status_fn_ && planner_figures) status_fn_(j);
   return j;
 }
 
-void RosEdge::publishStatus() {
+void RosEdge::publishStatus(bool planner_figures) {
   std_msgs::String msg;
-  msg.data = status().dump();
+  msg.data = status(planner_figures).dump();
   status_pub_.publish(msg);
 }
 

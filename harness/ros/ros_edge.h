@@ -52,8 +52,8 @@ class RosEdge final : public FrameSource, public CommandSink {
   void plannerFailed(const std::string& why);
   /// Wakes next() to return nullopt (ROS shutdown).
   void shutdown();
-  /// The status JSON now.
-  nlohmann::json status();
+  /// The status JSON now; with the planner's figures (StatusFn) only on the loop's thread, which owns the planner.
+  nlohmann::json status(bool planner_figures = true);
 
  private:
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
@@ -68,7 +68,7 @@ class RosEdge final : public FrameSource, public CommandSink {
   double nowNode() const;            // with mutex_ held, time base set
   void publishSetpoint(double now);  // with mutex_ held
   void reportAlarm();                // with mutex_ held
-  void publishStatus();
+  void publishStatus(bool planner_figures = true);
   bool terminal() const;  // with mutex_ held
 
   EdgeConfig cfg_;
@@ -95,6 +95,7 @@ class RosEdge final : public FrameSource, public CommandSink {
   double last_planned_stamp_ = -1e300;
   std::optional<std::uint32_t> last_cloud_seq_;
   bool shutdown_ = false;
+  Mode status_mode_ = Mode::Idle;  // the mode the latest status said
   EdgeCounters counters_;
 };
 

@@ -20,3 +20,17 @@ add_test(NAME closed_loop_maze_6x6
           --drone $<TARGET_FILE:fake_drone> --cli $<TARGET_FILE:omnitopo> --world ${OMNITOPO_DATA_DIR}/worlds/maze_6x6.yaml
           --rate-factor 4)
 set_tests_properties(closed_loop_maze_6x6 PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# Export and replay: a simulated run written as a bag (read back by Debian's Python rosbag, without the project),
+# replayed twice to the same report and to the run's own graph.
+add_test(NAME bag_round_trip_maze_6x6
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bag_round_trip.py --cli $<TARGET_FILE:omnitopo>
+          --world ${OMNITOPO_DATA_DIR}/worlds/maze_6x6.yaml --max-sim-time 60)
+set_tests_properties(bag_round_trip_maze_6x6 PROPERTIES TIMEOUT 600)
+
+# Every watchdog case end to end over ROS (fake_drone injects it; the setpoints must go to a hover at a measured
+# position and stay), and a bad parameter stopping the node by name.
+add_test(NAME watchdogs_over_ros
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/watchdogs_over_ros.py --node $<TARGET_FILE:omnitopo_node>
+          --drone $<TARGET_FILE:fake_drone> --world ${OMNITOPO_DATA_DIR}/worlds/maze_6x6.yaml --rate-factor 4)
+set_tests_properties(watchdogs_over_ros PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
