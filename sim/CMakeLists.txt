@@ -10,6 +10,7 @@ add_library(omnitopo_sim STATIC
   stl.cpp
   vehicle.cpp
   world.cpp
+  world_generator.cpp
   world_source.cpp
   world_yaml.cpp
 )

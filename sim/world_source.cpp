@@ -1,6 +1,7 @@
 #include "sim/world_source.h"
 
 #include "sim/builtin_worlds.h"
+#include "sim/world_generator.h"
 
 namespace omnitopo::sim {
 
@@ -12,6 +13,11 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 Result<World> makeWorld(const std::string& name_or_path, std::uint64_t seed, const WorldLoadConfig& cfg) {
   if (endsWith(name_or_path, ".yaml") || endsWith(name_or_path, ".yml")) return loadWorld(name_or_path, cfg);
+  if (isGeneratedWorldName(name_or_path)) {
+    auto g = generateWorld(name_or_path, seed);
+    if (!g.ok()) return g.error();
+    return std::move(g).value().world;
+  }
   return makeBuiltinWorld(name_or_path, seed);
 }
 

@@ -10,8 +10,9 @@
 
 namespace omnitopo::sim {
 
-/// A path ending in .yaml or .yml is loaded with loadWorld; anything else is a built-in world name
-/// (makeBuiltinWorld with the seed). Errors name the file or list the built-in names.
+/// A path ending in .yaml or .yml is loaded with loadWorld; a name starting with gen: is a generated world
+/// (generateWorld; the seed is the world's unless the name gives one); anything else is a built-in world name
+/// (makeBuiltinWorld with the seed). Errors name the file, the bad key or list the built-in names.
 Result<World> makeWorld(const std::string& name_or_path, std::uint64_t seed, const WorldLoadConfig& cfg = {});
 
 }  // namespace omnitopo::sim

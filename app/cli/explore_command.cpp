@@ -10,6 +10,7 @@
 #include "app/cli/bag_commands.h"
 #include "app/cli/data_dir.h"
 #include "sim/builtin_worlds.h"
+#include "sim/world_generator.h"
 
 namespace omnitopo::cli {
 
@@ -68,7 +69,8 @@ void registerExploreCommands(CLI::App& app) {
   auto opts = std::make_shared<ExploreOptions>();
   CLI::App* ex = app.add_subcommand("explore", "fly a simulated UAV through a world until no frontier is left");
   ex->add_option("--world", opts->world,
-                 "a built-in world, a world of the data folder (see `omnitopo worlds`) or a world YAML file")
+                 "a built-in world, a world of the data folder, a generated world gen:KIND[:seed=N,key=value,...] "
+                 "(see `omnitopo worlds`) or a world YAML file")
       ->capture_default_str();
   ex->add_option("--method", opts->method, "topo (the topological explorer) or dense (the dense-grid baseline)")
       ->check(CLI::IsMember({"topo", "dense"}))
@@ -90,6 +92,10 @@ void registerExploreCommands(CLI::App& app) {
       std::printf("%-14s %s\n", name.c_str(), sim::builtinWorldDescription(name).c_str());
     for (const std::string& name : dataWorldNames())
       std::printf("%-14s %s/worlds/%s.yaml\n", name.c_str(), dataDir().c_str(), name.c_str());
+    const std::vector<std::string> kinds = sim::generatedKindNames();
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+      std::printf("%-14s %s\n", ("gen:" + kinds[k]).c_str(),
+                  sim::generatedKindDescription(static_cast<sim::GeneratedKind>(k)).c_str());
   });
 }
 

@@ -1,4 +1,4 @@
-# Tests of sim: loaders, ground truth, sensor, coverage, vehicle, built-in worlds.
+# Tests of sim: loaders, ground truth, sensor, coverage, vehicle, built-in and generated worlds.
 add_executable(sim_tests
   builtin_worlds_test.cpp
   coverage_test.cpp
@@ -6,6 +6,7 @@ add_executable(sim_tests
   map_readers_test.cpp
   sensor_test.cpp
   vehicle_test.cpp
+  world_generator_test.cpp
   world_yaml_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE omnitopo_sim rapidcheck rapidcheck_gtest GTest::gtest_main)
