@@ -90,7 +90,7 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
   if (run.method == "topo") {
     planner::ExplorerConfig ex = rc.explorer;
     ex.graph.bounds = bounds;
-    auto explorer = planner::Explorer::create(ex, steadySeconds);
+    auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);
     if (!explorer.ok()) return explorer.error();
     planner::Explorer& policy = explorer.value();
     auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
@@ -100,8 +100,7 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
     if (Status s = explore::writeRunFiles(run.out_dir, report, rec.value(), world, gt, tracker, policy); !s)
       return s.error();
   } else {
-    const dense::DenseVehicle vehicle{rc.explorer.v_max, rc.explorer.a_max, rc.vehicle.radius};
-    auto explorer = dense::DenseExplorer::create(rc.dense, bounds, layoutOf(rc.sensor), vehicle, steadySeconds);
+    auto explorer = dense::DenseExplorer::create(rc.dense, bounds, layoutOf(rc.sensor), rc.vehicle, steadySeconds);
     if (!explorer.ok()) return explorer.error();
     dense::DenseExplorer& policy = explorer.value();
     auto counts = [&] { return std::make_pair(policy.targets().size(), policy.stats().last_clusters); };

@@ -5,7 +5,7 @@ endif()
 # app/cli: the `omnitopo` command-line tool. One file per subcommand (registerXCommand(CLI::App&)).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_executable(omnitopo main.cpp atsp_command.cpp bag_commands.cpp bench_command.cpp data_dir.cpp demo_command.cpp explore_command.cpp)
+add_executable(omnitopo main.cpp atsp_command.cpp bag_commands.cpp bench_command.cpp config_command.cpp data_dir.cpp demo_command.cpp explore_command.cpp)
 target_link_libraries(omnitopo PRIVATE omnitopo_core omnitopo_tsplib omnitopo_atsp omnitopo_explore omnitopo_bench omnitopo_ros CLI11::CLI11 nlohmann_json::nlohmann_json
   omnitopo_options)
 # `bench` and `explore` find the data folder's worlds (overridden by $OMNITOPO_DATA_DIR or --data).

@@ -122,7 +122,7 @@ void runReplay(ReplayOptions o) {
   }
   auto source = harness::BagFrames::open(o.bag, o.edge);
   if (!source.ok()) fail("replay", source.error().describe());
-  auto explorer = planner::Explorer::create(ex, steadySeconds);
+  auto explorer = planner::Explorer::create(ex, cfg.vehicle, steadySeconds);
   if (!explorer.ok()) fail("replay", explorer.error().describe());
   planner::Explorer& policy = explorer.value();
   explore::RunRecord rec;
@@ -198,7 +198,7 @@ Result<nlohmann::json> runExploreToBag(const bench::MethodRun& run, const std::s
   Scored& w = *scored.value();
   planner::ExplorerConfig ex = rc.explorer;
   ex.graph.bounds = Box{w.world.bounds.min, w.world.bounds.max};
-  auto explorer = planner::Explorer::create(ex, steadySeconds);
+  auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);
   if (!explorer.ok()) return explorer.error();
   planner::Explorer& policy = explorer.value();
   auto bag = harness::BagWriter::create(bag_path, rc.sensor.periodS(), 50.0, sceneOf(policy));

@@ -7,6 +7,7 @@
 #include "app/cli/atsp_command.h"
 #include "app/cli/bag_commands.h"
 #include "app/cli/bench_command.h"
+#include "app/cli/config_command.h"
 #include "app/cli/demo_command.h"
 #include "app/cli/explore_command.h"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   omnitopo::cli::registerAtspCommand(app);
   omnitopo::cli::registerBenchCommand(app);
+  omnitopo::cli::registerConfigCommand(app);
   omnitopo::cli::registerDemoCommand(app);
   omnitopo::cli::registerExploreCommands(app);
   omnitopo::cli::registerReplayCommand(app);

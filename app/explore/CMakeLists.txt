@@ -3,6 +3,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 add_library(omnitopo_explore STATIC
   run_config.cpp
+  run_config_keys.cpp
   run_report.cpp
   simulation.cpp
 )

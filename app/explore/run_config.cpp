@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
+#include "app/explore/config_tree.h"
 
 namespace omnitopo::explore {
+
+using config::Node;
 
 Status SimConfig::validate() const {
   if (!(std::isfinite(max_sim_time_s) && max_sim_time_s > 0.0)) return Error{"must be positive", "sim.max_sim_time_s"};
@@ -25,22 +26,28 @@ void RunConfig::setSeed(std::uint64_t seed) {
   dense.seed = seed;
 }
 
+namespace {
+// A part's error with the part's key in front of its field, unless it names the part already.
+Status within(const std::string& part, Status s) {
+  if (s) return s;
+  Error e = s.error();
+  if (e.where.rfind(part + ".", 0) != 0) e.where = part + "." + e.where;
+  return e;
+}
+}  // namespace
+
 Status RunConfig::validate() const {
-  if (Status s = sim.validate(); !s) return s;
-  if (Status s = ground_truth.validate(); !s) return s;
-  if (Status s = sensor.validate(); !s) return s;
-  if (Status s = vehicle.validate(); !s) return s;
-  if (Status s = explorer.validate(); !s) return s;
-  if (Status s = dense.validate(); !s) return s;
+  if (Status s = within("sim", sim.validate()); !s) return s;
+  if (Status s = within("ground_truth", ground_truth.validate()); !s) return s;
+  if (Status s = within("sensor", sensor.validate()); !s) return s;
+  if (Status s = within("vehicle", vehicle.validate()); !s) return s;
+  if (Status s = within("explorer", explorer.validate(vehicle)); !s) return s;
+  if (Status s = within("dense", dense.validate()); !s) return s;
   if (explorer.graph.descriptor.d_max != sensor.d_max)
-    return Error{"descriptor d_max " + std::to_string(explorer.graph.descriptor.d_max) + " differs from the sensor's " +
-                     std::to_string(sensor.d_max) + " (set sensor.d_max only)",
-                 "descriptor.d_max"};
+    return Error{"the descriptor's d_max " + std::to_string(explorer.graph.descriptor.d_max) +
+                     " differs from the sensor's " + std::to_string(sensor.d_max) + " (it follows sensor.d_max)",
+                 "sensor.d_max"};
   if (sim.physics_step_s > sensor.periodS()) return Error{"must not exceed the sensor period", "sim.physics_step_s"};
-  if (explorer.local.grid.vehicle_radius != vehicle.radius)
-    return Error{"the local planner's vehicle radius " + std::to_string(explorer.local.grid.vehicle_radius) +
-                     " differs from the vehicle's " + std::to_string(vehicle.radius),
-                 "vehicle.radius"};
   return Ok{};
 }
 
@@ -55,59 +62,140 @@ RunConfig defaultRunConfig() {
 
 namespace {
 
-// Reads one section strictly: every key must be known; values must convert.
-class Section {
- public:
-  Section(const YAML::Node& node, std::string name, std::string source)
-      : node_(node), name_(std::move(name)), source_(std::move(source)) {}
+std::string joinPath(const std::string& path, const std::string& name) {
+  return path.empty() ? name : path + "." + name;
+}
 
-  template <class T>
-  Section& field(const std::string& key, T& value) {
-    known_[key] = true;
-    const YAML::Node v = node_[key];
-    if (!v) return *this;
-    if (!error_) {
-      try {
-        value = v.as<T>();
-      } catch (const YAML::Exception&) {
-        error_ = Error{"cannot read '" + v.Scalar() + "' as the type this key needs", where(v.Mark(), key)};
-      }
-    }
-    return *this;
-  }
-  Section& choice(const std::string& key, const std::map<std::string, std::function<void()>>& options) {
-    known_[key] = true;
-    const YAML::Node v = node_[key];
-    if (!v || error_) return *this;
-    const std::string s = v.IsScalar() ? v.Scalar() : "";
-    const auto it = options.find(s);
-    if (it == options.end()) {
-      std::string list;
-      for (const auto& [k, f] : options) list += (list.empty() ? "" : ", ") + k;
-      error_ = Error{"'" + s + "' is not one of: " + list, where(v.Mark(), key)};
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == '.') {
+      out.push_back(cur);
+      cur.clear();
     } else {
-      it->second();
+      cur += c;
     }
-    return *this;
   }
-  std::optional<Error> finish() {
-    if (error_) return error_;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!known_.count(key)) return Error{"unknown key '" + key + "'", where(kv.first.Mark(), key)};
+  out.push_back(cur);
+  return out;
+}
+
+// Every declared node with its path of nodes from the root (the root excluded).
+void walk(const Node& n, std::vector<const Node*>& trail,
+          const std::function<void(const std::vector<const Node*>&)>& visit) {
+  for (const Node& c : n.children) {
+    trail.push_back(&c);
+    visit(trail);
+    if (c.isGroup()) walk(c, trail, visit);
+    trail.pop_back();
+  }
+}
+
+std::string pathOf(const std::vector<const Node*>& trail) {
+  std::string p;
+  for (const Node* n : trail) p = joinPath(p, n->name);
+  return p;
+}
+
+bool namedAs(const Node& n, const std::string& name) {
+  return n.name == name || std::find(n.aliases.begin(), n.aliases.end(), name) != n.aliases.end();
+}
+
+// The full key a validation error names: the one declared node whose name is the last part of `where` and whose
+// path holds the other parts in order (by name or alias); nullopt when none or several do.
+std::optional<std::string> resolveKey(const std::string& where) {
+  const std::vector<std::string> parts = split(where);
+  std::vector<std::string> found;
+  std::vector<const Node*> trail;
+  walk(config::runConfigTree(), trail, [&](const std::vector<const Node*>& t) {
+    if (!namedAs(*t.back(), parts.back())) return;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i + 1 < t.size() && k + 1 < parts.size(); ++i)
+      if (namedAs(*t[i], parts[k])) ++k;
+    if (k + 1 == parts.size()) found.push_back(pathOf(t));
+  });
+  if (found.size() != 1) return std::nullopt;
+  return found.front();
+}
+
+// Full paths of the declared nodes called `name` (for the hint of an unknown key).
+std::vector<std::string> nodesNamed(const std::string& name) {
+  std::vector<std::string> out;
+  std::vector<const Node*> trail;
+  walk(config::runConfigTree(), trail, [&](const std::vector<const Node*>& t) {
+    if (t.back()->name == name) out.push_back(pathOf(t));
+  });
+  return out;
+}
+
+struct Reader {
+  std::string source;
+  std::map<std::string, int> given;  // full key -> line (1-based) of the keys the text sets
+
+  std::string at(const YAML::Mark& m, const std::string& key) const {
+    return source + ":" + std::to_string(m.line + 1) + (key.empty() ? "" : ": " + key);
+  }
+
+  std::optional<Error> read(const Node& group, const YAML::Node& map, void* object, const std::string& path) {
+    for (const auto& kv : map) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string key = joinPath(path, name);
+      const auto it =
+          std::find_if(group.children.begin(), group.children.end(), [&](const Node& c) { return c.name == name; });
+      if (it == group.children.end()) {
+        std::string message = "unknown key '" + name + "'";
+        const std::vector<std::string> elsewhere = nodesNamed(name);
+        for (std::size_t k = 0; k < elsewhere.size(); ++k)
+          message += (k == 0 ? " (did you mean " : " or ") + elsewhere[k] + (k + 1 == elsewhere.size() ? "?)" : "");
+        return Error{message, at(kv.first.Mark(), key)};
+      }
+      if (it->isGroup()) {
+        if (!kv.second.IsMap()) return Error{"'" + name + "' must be a mapping of keys", at(kv.first.Mark(), key)};
+        if (auto e = read(*it, kv.second, it->enter(object), key)) return e;
+        continue;
+      }
+      if (auto message = it->read(object, kv.second)) return Error{*message, at(kv.second.Mark(), key)};
+      given[key] = kv.first.Mark().line + 1;
     }
     return std::nullopt;
   }
 
- private:
-  std::string where(const YAML::Mark& m, const std::string& key) const {
-    return source_ + ":" + std::to_string(m.line + 1) + ": " + name_ + "." + key;
+  // A validation error named by the user's key, with its line when the text set it.
+  Error located(const Error& e) const {
+    const std::optional<std::string> key = resolveKey(e.where);
+    if (!key) return Error{e.message, source + ": " + e.where};
+    const auto it = given.find(*key);
+    if (it == given.end()) return Error{e.message + " (" + *key + " was not set in the file)", source + ": " + *key};
+    return Error{e.message, source + ":" + std::to_string(it->second) + ": " + *key};
   }
-  YAML::Node node_;
-  std::string name_, source_;
-  std::map<std::string, bool> known_;
-  std::optional<Error> error_;
 };
+
+void printGroup(const Node& group, const void* object, int depth, std::ostringstream& out) {
+  const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
+  for (const Node& c : group.children) {
+    if (c.isGroup()) {
+      out << indent << "# " << c.doc << "\n" << indent << c.name << ":\n";
+      printGroup(c, c.enter(const_cast<void*>(object)), depth + 1, out);
+      continue;
+    }
+    out << indent << c.name << ": " << c.text(object) << "  #";
+    if (!c.unit.empty()) out << " [" << c.unit << "]";
+    if (!c.choices.empty()) {
+      out << " {";
+      for (std::size_t k = 0; k < c.choices.size(); ++k) out << (k ? ", " : "") << c.choices[k];
+      out << "}";
+    }
+    out << " " << c.doc << "\n";
+  }
+}
+
+nlohmann::json groupJson(const Node& group, const void* object) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const Node& c : group.children)
+    j[c.name] = c.isGroup() ? groupJson(c, c.enter(const_cast<void*>(object))) : c.json(object);
+  return j;
+}
 
 }  // namespace
 
@@ -118,179 +206,16 @@ Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string
   } catch (const YAML::ParserException& e) {
     return Error{"malformed YAML: " + e.msg, source + ":" + std::to_string(e.mark.line + 1)};
   }
-  if (root.IsNull()) return cfg;
-  if (!root.IsMap()) return Error{"the config must be a mapping of sections", source};
-  using SectionFill = std::function<void(Section&)>;
-  auto& ex = cfg.explorer;
-  auto& g = ex.graph;
-  bool d_max_given = false;
-  const std::map<std::string, SectionFill> sections = {
-      {"sim",
-       [&](Section& s) {
-         s.field("max_sim_time_s", cfg.sim.max_sim_time_s)
-             .field("physics_step_s", cfg.sim.physics_step_s)
-             .field("progress_period_s", cfg.sim.progress_period_s);
-       }},
-      {"ground_truth",
-       [&](Section& s) {
-         s.field("resolution", cfg.ground_truth.resolution)
-             .field("margin", cfg.ground_truth.margin)
-             .field("point_radius", cfg.ground_truth.point_radius);
-       }},
-      {"sensor",
-       [&](Section& s) {
-         auto& c = cfg.sensor;
-         s.field("azimuth_step_deg", c.azimuth_step_deg)
-             .field("elevation_min_deg", c.elevation_min_deg)
-             .field("elevation_max_deg", c.elevation_max_deg)
-             .field("elevation_step_deg", c.elevation_step_deg)
-             .field("d_max", c.d_max)
-             .field("d_min", c.d_min)
-             .field("rate_hz", c.rate_hz)
-             .field("noise", c.noise)
-             .field("range_noise_k", c.range_noise_k)
-             .field("outlier_fraction", c.outlier_fraction)
-             .field("dropout_fraction", c.dropout_fraction)
-             .field("odometry_noise", c.odometry_noise)
-             .field("odometry_sigma_m", c.odometry_sigma_m)
-             .field("odometry_sigma_yaw_deg", c.odometry_sigma_yaw_deg);
-       }},
-      {"vehicle", [&](Section& s) { s.field("radius", cfg.vehicle.radius); }},
-      {"explorer",
-       [&](Section& s) {
-         s.field("v_max", ex.v_max)
-             .field("a_max", ex.a_max)
-             .field("reach_radius", ex.reach_radius)
-             .field("correction_range", ex.correction_range)
-             .field("correction_confirmations", ex.correction_confirmations)
-             .field("correction_visits", ex.correction_visits)
-             .field("fly_through_nodes", ex.fly_through_nodes)
-             .field("blocked_lookahead", ex.blocked_lookahead)
-             .field("blocked_half_width", ex.blocked_half_width)
-             .field("blocked_height", ex.blocked_height)
-             .field("blocked_confirmations", ex.blocked_confirmations)
-             .field("blocked_visit_margin", ex.blocked_visit_margin)
-             .field("max_attempts", ex.max_attempts)
-             .field("attempt_grace_s", ex.attempt_grace_s)
-             .field("progress_timeout_s", ex.progress_timeout_s)
-             .field("visit_wait_frames", ex.visit_wait_frames)
-             .field("visit_clearance", ex.visit_clearance)
-             .choice("local_motion", {{"optimised", [&] { ex.local_motion = planner::LocalMotion::Optimised; }},
-                                      {"follower", [&] { ex.local_motion = planner::LocalMotion::Follower; }}})
-             .choice("local_backend", {{"nlopt", [&] { ex.local.backend = trajopt::Backend::NLopt; }},
-                                       {"ipopt", [&] { ex.local.backend = trajopt::Backend::Ipopt; }}});
-       }},
-      {"local_planner",
-       [&](Section& s) {
-         auto& lp = ex.local;
-         s.field("grid_size_xy", lp.grid.size_xy)
-             .field("grid_size_z", lp.grid.size_z)
-             .field("grid_resolution", lp.grid.resolution)
-             .field("grid_min_support", lp.grid.min_support)
-             .field("grid_near_support_m2", lp.grid.near_support_m2)
-             .field("horizon_m", lp.front_end.horizon_m)
-             .field("limit_fraction", lp.limit_fraction)
-             .field("cruise_fraction", lp.cruise_fraction)
-             .field("knot_interval_s", lp.knot_interval_s)
-             .field("clearance_safe_m", lp.clearance_safe_m)
-             .field("clearance_hard_m", lp.clearance_hard_m)
-             .field("field_margin_m", lp.field_margin_m)
-             .field("attempts", lp.attempts)
-             .field("follower_speed_fraction", lp.follower_speed_fraction)
-             .field("keep_min_remaining_s", lp.keep_min_remaining_s);
-       }},
-      {"descriptor",
-       [&](Section& s) {
-         double d_max = g.descriptor.d_max;
-         s.field("sector_deg", g.descriptor.sector_deg)
-             .field("height", g.descriptor.height)
-             .field("min_range", g.descriptor.min_range)
-             .field("d_max", d_max)
-             .field("min_support", g.descriptor.min_support)
-             .field("support_abs", g.descriptor.support_abs)
-             .field("support_rel", g.descriptor.support_rel);
-         d_max_given = d_max != g.descriptor.d_max;
-         g.descriptor.d_max = d_max;
-       }},
-      {"frontier",
-       [&](Section& s) {
-         auto& f = g.frontier;
-         s.field("phi_d_deg", f.phi_d_deg)
-             .field("tau_d", f.tau_d)
-             .field("max_interval_deg", f.max_interval_deg)
-             .field("clearance", f.clearance)
-             .field("min_distance", f.min_distance)
-             .field("step", f.step)
-             .field("max_shift_deg", f.max_shift_deg)
-             .field("merge_distance", f.merge_distance)
-             .choice("heading_rule", {{"off", [&] { f.heading_rule = HeadingRule::Off; }},
-                                      {"drop_containing", [&] { f.heading_rule = HeadingRule::DropContaining; }}})
-             .choice("placement", {{"clearance", [&] { f.placement = Placement::Clearance; }},
-                                   {"midpoint", [&] { f.placement = Placement::Midpoint; }}});
-       }},
-      {"visibility",
-       [&](Section& s) {
-         auto& v = g.visibility;
-         s.field("window_deg", v.window_deg)
-             .field("corridor_half_width", v.corridor_half_width)
-             .field("target_check_half_width", v.target_check_half_width)
-             .choice("rule", {{"corridor", [&] { v.rule = SightRule::Corridor; }},
-                              {"window", [&] { v.rule = SightRule::Window; }}});
-       }},
-      {"graph",
-       [&](Section& s) {
-         s.field("min_node_spacing", g.min_node_spacing)
-             .field("min_frontier_spacing", g.min_frontier_spacing)
-             .field("redundancy_range", g.redundancy_range);
-       }},
-      {"global",
-       [&](Section& s) {
-         s.field("nearest_neighbour_first", ex.global.nearest_neighbour_first)
-             .field("atsp_node_limit", ex.global.atsp_node_limit);
-       }},
-      {"dense",
-       [&](Section& s) {
-         auto& d = cfg.dense;
-         s.field("resolution", d.grid.resolution)
-             .field("p_hit", d.grid.p_hit)
-             .field("p_miss", d.grid.p_miss)
-             .field("p_min", d.grid.p_min)
-             .field("p_max", d.grid.p_max)
-             .field("p_occupied", d.grid.p_occupied)
-             .field("p_free", d.grid.p_free)
-             .field("cluster_min_cells", d.cluster.min_cells)
-             .field("cluster_max_radius", d.cluster.max_radius_xy)
-             .field("viewpoint_r_min", d.viewpoint.r_min)
-             .field("viewpoint_r_max", d.viewpoint.r_max)
-             .field("viewpoint_r_step", d.viewpoint.r_step)
-             .field("viewpoint_angle_step_deg", d.viewpoint.angle_step_deg)
-             .field("viewpoint_sample_cells", d.viewpoint.sample_cells)
-             .field("viewpoint_min_visible_fraction", d.viewpoint.min_visible_fraction)
-             .field("safety_margin", d.safety_margin)
-             .field("covered_fraction", d.covered_fraction)
-             .field("blocked_confirmations", d.blocked_confirmations)
-             .field("blocked_lookahead_s", d.blocked_lookahead_s)
-             .field("atsp_node_limit", d.atsp_node_limit)
-             .field("stranded_plans", d.stranded_plans)
-             .field("retreat_radius_m", d.retreat_radius_m)
-             .field("wake_min_new_m3", d.wake_min_new_m3);
-       }},
-  };
-  for (const auto& kv : root) {
-    const std::string name = kv.first.as<std::string>();
-    const auto it = sections.find(name);
-    const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1);
-    if (it == sections.end()) return Error{"unknown section '" + name + "'", where};
-    if (!kv.second.IsMap()) return Error{"section '" + name + "' must be a mapping", where};
-    Section s(kv.second, name, source);
-    it->second(s);
-    if (auto e = s.finish()) return *e;
+  Reader reader{source, {}};
+  if (!root.IsNull()) {
+    if (!root.IsMap()) return Error{"the config must be a mapping of sections", source};
+    if (auto e = reader.read(config::runConfigTree(), root, &cfg, "")) return *e;
   }
-  // The descriptor sees what the sensor returns: its d_max follows the sensor unless given explicitly.
-  if (!d_max_given) g.descriptor.d_max = cfg.sensor.d_max;
-  // The local planner certifies clearance for the vehicle the simulator flies.
-  ex.local.grid.vehicle_radius = cfg.vehicle.radius;
-  if (Status s = cfg.validate(); !s) return Error{s.error().message, source + ": " + s.error().where};
+  // The key of every validation error is found from its name: each key given must be found again by its path.
+  for (const auto& [key, line] : reader.given) OMNITOPO_ENSURES("EXPL-9", resolveKey(key) == key);
+  // The descriptor sees what the sensor returns.
+  cfg.explorer.graph.descriptor.d_max = cfg.sensor.d_max;
+  if (Status s = cfg.validate(); !s) return reader.located(s.error());
   return cfg;
 }
 
@@ -301,5 +226,15 @@ Result<RunConfig> loadRunConfig(const std::string& path, RunConfig base) {
   ss << in.rdbuf();
   return parseRunConfig(ss.str(), path, std::move(base));
 }
+
+std::string printRunConfig(const RunConfig& cfg) {
+  std::ostringstream out;
+  out << "# omnitopo run config: every key with its value, [unit], {choices} and meaning. Every key is optional;\n"
+         "# a file sets only what differs from the defaults (omnitopo explore --config FILE).\n";
+  printGroup(config::runConfigTree(), &cfg, 0, out);
+  return out.str();
+}
+
+nlohmann::json runConfigJson(const RunConfig& cfg) { return groupJson(config::runConfigTree(), &cfg); }
 
 }  // namespace omnitopo::explore

@@ -1,16 +1,19 @@
 #pragma once
-// Everything one simulated exploration run is configured by, with defaults, and its YAML form (every key
-// optional, unknown keys an error with their line).
+// Everything one simulated exploration run is configured by, with defaults, and its YAML form: nested as the
+// structs nest, every key optional and declared once with its unit and doc (run_config_keys.cpp), unknown keys an
+// error with their line.
 
 #include <cstdint>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "baselines/dense/dense_explorer.h"
 #include "core/result.h"
 #include "planner/explorer.h"
+#include "planner/vehicle_limits.h"
 #include "sim/ground_truth.h"
 #include "sim/sensor.h"
-#include "sim/vehicle.h"
 
 namespace omnitopo::explore {
 
@@ -27,12 +30,15 @@ struct RunConfig {
   SimConfig sim;
   sim::GroundTruthConfig ground_truth;
   sim::SensorConfig sensor;
-  sim::VehicleConfig vehicle;
+  /// The one value of the vehicle's limits: the simulator's collision sphere, the explorer, its motions and
+  /// their certificate, and the dense baseline all use it.
+  planner::VehicleLimits vehicle;
   planner::ExplorerConfig explorer;
-  dense::DenseConfig dense;  ///< the dense baseline (`--method dense`); v_max, a_max from explorer
+  dense::DenseConfig dense;  ///< the dense baseline (`--method dense`)
   /// Sets every seed (sensor noise, built-in world, ATSP) from one number.
   void setSeed(std::uint64_t seed);
-  /// Checks every part and their agreement (the descriptor's d_max is the sensor's).
+  /// Checks every part and their agreement (the descriptor's d_max is the sensor's); an Error's `where` is the
+  /// full key (explorer.local.front_end.window_edge_m) when the part names one.
   Status validate() const;
 };
 
@@ -40,11 +46,18 @@ struct RunConfig {
 /// within 0.1 m (ground_truth.point_radius), so that a sparse scanned surface is closed.
 RunConfig defaultRunConfig();
 
-/// Reads a YAML config over the defaults: sections sim, ground_truth, sensor, vehicle, explorer, descriptor,
-/// frontier, visibility, graph, global, dense. An Error names file:line and the key.
+/// Reads a YAML config over base (sections sim, ground_truth, sensor, vehicle, explorer, dense, nested as the
+/// structs nest). An Error names file:line and the full key, for a key it cannot read and for one that fails
+/// validation (file alone when the key was not in the file).
 Result<RunConfig> loadRunConfig(const std::string& path, RunConfig base = defaultRunConfig());
 /// The same from text (source names it in errors).
 Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string& source,
                                  RunConfig base = defaultRunConfig());
+
+/// cfg as YAML: every key with its value, unit and doc (as a comment), nested as the structs nest; it reads back
+/// to cfg.
+std::string printRunConfig(const RunConfig& cfg);
+/// cfg as JSON, nested likewise (every key's value; enums by name).
+nlohmann::json runConfigJson(const RunConfig& cfg);
 
 }  // namespace omnitopo::explore

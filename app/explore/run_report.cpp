@@ -95,6 +95,10 @@ nlohmann::json topoReport(const std::string& world, std::uint64_t seed, const Ru
     j["trajectory"]["fallbacks"] = {
         {"follower", st.fallback_follower}, {"stop", st.fallback_stop}, {"escape", st.fallback_escape}};
     j["trajectory"]["rrt_uses"] = st.rrt_uses;
+    // Commands flown without a passing certificate: the Stop and Escape fallbacks (their certificate as it is) and
+    // the explorer's straight brakes to visit where the vehicle rests (node correction, a block at the target).
+    j["trajectory"]["uncertified"] = {
+        {"stop", st.fallback_stop}, {"escape", st.fallback_escape}, {"brakes_to_visit", st.brakes_to_visit}};
   }
   return j;
 }

@@ -24,7 +24,7 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
         progress_(progress),
         rec_(rec),
         sensor_(cfg.sensor),
-        vehicle_(cfg.vehicle, world.start),
+        vehicle_(sim::VehicleConfig{cfg.vehicle.radius}, world.start),
         period_(cfg.sensor.periodS()),
         substeps_(std::max(1, static_cast<int>(std::ceil(period_ / cfg.sim.physics_step_s - 1e-9)))),
         dt_(period_ / substeps_),

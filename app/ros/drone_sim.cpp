@@ -40,7 +40,7 @@ class Simulated final : public DroneSim {
     if (!reachable.ok()) return reachable.error();
     tracker_.emplace(*gt_, std::move(reachable).value());
     sensor_.emplace(cfg_.sensor);
-    vehicle_.emplace(cfg_.vehicle, world_.start);
+    vehicle_.emplace(sim::VehicleConfig{cfg_.vehicle.radius}, world_.start);
     sp_p_ = world_.start;
     min_clearance_ = gt_->distance(world_.start);
     return Ok{};

@@ -20,12 +20,9 @@ Result<NodePlanner> makeNodePlanner(const PlannerParams& p) {
   if (!rc.ok()) return rc.error();
   explore::RunConfig cfg = rc.value();
   if (p.seed) cfg.setSeed(*p.seed);
-  if (p.v_max) cfg.explorer.v_max = *p.v_max;
-  if (p.a_max) cfg.explorer.a_max = *p.a_max;
-  if (p.vehicle_radius) {
-    cfg.vehicle.radius = *p.vehicle_radius;
-    cfg.explorer.local.grid.vehicle_radius = *p.vehicle_radius;
-  }
+  if (p.v_max) cfg.vehicle.v_max = *p.v_max;
+  if (p.a_max) cfg.vehicle.a_max = *p.a_max;
+  if (p.vehicle_radius) cfg.vehicle.radius = *p.vehicle_radius;
   if (Status s = cfg.validate(); !s) return s.error();
   planner::ExplorerConfig ex = cfg.explorer;
   if (p.bounds_min.has_value() != p.bounds_max.has_value())
@@ -35,7 +32,7 @@ Result<NodePlanner> makeNodePlanner(const PlannerParams& p) {
       return Error{"must be below bounds_max on every axis", "bounds_min"};
     ex.graph.bounds = Box{*p.bounds_min, *p.bounds_max};
   }
-  auto created = planner::Explorer::create(ex, steadySeconds);
+  auto created = planner::Explorer::create(ex, cfg.vehicle, steadySeconds);
   if (!created.ok()) return created.error();
   auto explorer = std::make_shared<planner::Explorer>(std::move(created).value());
   NodePlanner out;

@@ -31,7 +31,7 @@ Status DenseConfig::validate() const {
 }
 
 DenseExplorer::DenseExplorer(const DenseConfig& cfg, OccupancyGrid grid, const SensorLayout& sensor,
-                             const DenseVehicle& vehicle, std::function<double()> clock)
+                             const planner::VehicleLimits& vehicle, std::function<double()> clock)
     : cfg_(cfg),
       sensor_(sensor),
       vehicle_(vehicle),
@@ -41,11 +41,10 @@ DenseExplorer::DenseExplorer(const DenseConfig& cfg, OccupancyGrid grid, const S
       fusion_(sensor) {}
 
 Result<DenseExplorer> DenseExplorer::create(const DenseConfig& cfg, const Box& bounds, const SensorLayout& sensor,
-                                            const DenseVehicle& vehicle, std::function<double()> clock) {
+                                            const planner::VehicleLimits& vehicle, std::function<double()> clock) {
   if (Status s = cfg.validate(); !s) return s.error();
   if (Status s = sensor.validate(); !s) return Error{s.error().message, "sensor." + s.error().where};
-  if (!(vehicle.v_max > 0.0 && vehicle.a_max > 0.0 && vehicle.radius >= 0.0))
-    return Error{"v_max, a_max must be positive and the radius >= 0", "vehicle"};
+  if (Status s = vehicle.validate(); !s) return s.error();
   if (!clock) return Error{"a clock is needed to time the modules", "dense.clock"};
   auto grid = OccupancyGrid::create(bounds, cfg.grid);
   if (!grid.ok()) return grid.error();

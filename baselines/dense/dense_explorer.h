@@ -20,6 +20,7 @@
 #include "baselines/dense/nav_slice.h"
 #include "baselines/dense/viewpoint.h"
 #include "planner/exploration_policy.h"
+#include "planner/vehicle_limits.h"
 
 namespace omnitopo::dense {
 
@@ -49,13 +50,6 @@ struct DenseConfig {
   Status validate() const;
 };
 
-/// Limits shared with the topological explorer: same vehicle, same sensor.
-struct DenseVehicle {
-  double v_max = 2.0;    ///< m/s
-  double a_max = 2.0;    ///< m/s²
-  double radius = 0.15;  ///< metres
-};
-
 /// Counts a report prints.
 struct DenseStats {
   std::size_t iterations = 0;
@@ -82,7 +76,7 @@ class DenseExplorer : public planner::ExplorationPolicy {
  public:
   /// bounds: the exploration box the grid covers; clock: monotonic seconds, for the timings only.
   static Result<DenseExplorer> create(const DenseConfig& cfg, const Box& bounds, const SensorLayout& sensor,
-                                      const DenseVehicle& vehicle, std::function<double()> clock);
+                                      const planner::VehicleLimits& vehicle, std::function<double()> clock);
 
   Result<planner::Step> step(const Frame& frame) override;
   std::string name() const override { return "dense"; }
@@ -94,8 +88,8 @@ class DenseExplorer : public planner::ExplorationPolicy {
   const std::vector<Vec3>& targets() const { return targets_; }
 
  private:
-  DenseExplorer(const DenseConfig& cfg, OccupancyGrid grid, const SensorLayout& sensor, const DenseVehicle& vehicle,
-                std::function<double()> clock);
+  DenseExplorer(const DenseConfig& cfg, OccupancyGrid grid, const SensorLayout& sensor,
+                const planner::VehicleLimits& vehicle, std::function<double()> clock);
   void plan(const Vec3& position, double t, planner::Step& out);
   bool targetCovered() const;
   /// Wakes the dormant cells for another pass if the map has grown enough since the last; false if refused.
@@ -108,7 +102,7 @@ class DenseExplorer : public planner::ExplorationPolicy {
 
   DenseConfig cfg_;
   SensorLayout sensor_;
-  DenseVehicle vehicle_;
+  planner::VehicleLimits vehicle_;  // the same vehicle as the topological explorer's
   std::function<double()> clock_;
   OccupancyGrid grid_;
   FrontierMap frontiers_;

@@ -7,9 +7,9 @@
 namespace omnitopo::dense {
 
 Status ClusterConfig::validate() const {
-  if (min_cells < 1) return Error{"must be at least 1", "dense.cluster_min_cells"};
+  if (min_cells < 1) return Error{"must be at least 1", "dense.cluster.min_cells"};
   if (!(std::isfinite(max_radius_xy) && max_radius_xy > 0.0))
-    return Error{"must be positive", "dense.cluster_max_radius"};
+    return Error{"must be positive", "dense.cluster.max_radius_xy"};
   return Ok{};
 }
 

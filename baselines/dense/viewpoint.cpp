@@ -9,14 +9,14 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 }
 
 Status ViewpointConfig::validate() const {
-  if (!(std::isfinite(r_min) && r_min >= 0.0 && r_max >= r_min && std::isfinite(r_max)))
-    return Error{"need 0 <= r_min <= r_max", "dense.viewpoint_r_min"};
-  if (!(r_step > 0.0 && std::isfinite(r_step))) return Error{"must be positive", "dense.viewpoint_r_step"};
+  if (!(std::isfinite(r_min) && r_min >= 0.0)) return Error{"need 0 <= r_min <= r_max", "dense.viewpoint.r_min"};
+  if (!(std::isfinite(r_max) && r_max >= r_min)) return Error{"need 0 <= r_min <= r_max", "dense.viewpoint.r_max"};
+  if (!(r_step > 0.0 && std::isfinite(r_step))) return Error{"must be positive", "dense.viewpoint.r_step"};
   if (!(angle_step_deg > 0.0 && angle_step_deg <= 360.0))
-    return Error{"must be in (0, 360]", "dense.viewpoint_angle_step_deg"};
-  if (sample_cells < 1) return Error{"must be at least 1", "dense.viewpoint_sample_cells"};
+    return Error{"must be in (0, 360]", "dense.viewpoint.angle_step_deg"};
+  if (sample_cells < 1) return Error{"must be at least 1", "dense.viewpoint.sample_cells"};
   if (!(min_visible_fraction > 0.0 && min_visible_fraction <= 1.0))
-    return Error{"must be in (0, 1]", "dense.viewpoint_min_visible_fraction"};
+    return Error{"must be in (0, 1]", "dense.viewpoint.min_visible_fraction"};
   return Ok{};
 }
 

@@ -115,7 +115,7 @@ double median(std::vector<double> v) {
 LocalPlanner makePlanner(trajopt::Backend backend) {
   LocalPlannerConfig cfg;
   cfg.backend = backend;
-  return LocalPlanner::create(cfg, &now).value();
+  return LocalPlanner::create(cfg, VehicleLimits{}, &now).value();
 }
 
 struct Tally {
@@ -188,7 +188,7 @@ void BM_Flight(benchmark::State& state, const std::string& world, trajopt::Backe
 
 void BM_GridBuild(benchmark::State& state, const std::string& world) {
   const Scene& s = scene(world);
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, VehicleLimits{}.radius).value();
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(grid.build(s.problems[i++ % s.problems.size()].frame).ok());
   state.counters["bytes"] = static_cast<double>(grid.bytes());

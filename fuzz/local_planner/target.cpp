@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   LocalPlannerConfig cfg;  // a fresh planner per input: no kept plan from an earlier input
   cfg.optimiser.max_iterations = 30;
   cfg.front_end.rrt.max_iterations = 300;
-  LocalPlanner planner = LocalPlanner::create(cfg, &clock0).value();
+  LocalPlanner planner = LocalPlanner::create(cfg, VehicleLimits{}, &clock0).value();
   Frame frame;
   frame.stamp_s = in.below(1000) * 0.1;
   frame.T_W_B = Eigen::Translation3d(vec(in, 0.25)) * Eigen::AngleAxisd(in.below(628) * 0.01, Vec3::UnitZ());
@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto r = planner.plan(frame, s, guide, in.take<std::uint8_t>() % 2 == 0);
   if (!r.ok()) return 0;
   const LocalPlan& p = r.value();
-  const CertificateConfig cc{planner.config().v_max, planner.config().a_max, planner.config().sample_dt};
+  const CertificateConfig cc{planner.limits().v_max, planner.limits().a_max, planner.config().sample_dt};
   if (certify(p.trajectory, planner.grid(), cc, s.t).ok != p.certificate.ok) __builtin_trap();
   if (p.stats.failed != (p.stats.fallback != Fallback::None)) __builtin_trap();
   return 0;

@@ -28,7 +28,7 @@ Certificate certify(const Trajectory& traj, const LocalGrid& grid, const Certifi
   // clearanceBound is 1-Lipschitz inside the window: a sample at distance d from the last one read (the anchor)
   // has at least the anchor's bound less d. Such a sample is read only when that falls below `exact`, so every
   // sample whose bound is below `exact` is read, and the verdict is the one of reading them all.
-  const double exact = std::max(cfg.exact_clearance_m, grid.config().vehicle_radius);
+  const double exact = std::max(cfg.exact_clearance_m, grid.vehicleRadius());
   Vec3 anchor = Vec3::Zero();
   double anchor_bound = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i <= steps; ++i) {
@@ -53,8 +53,8 @@ Certificate certify(const Trajectory& traj, const LocalGrid& grid, const Certifi
   c.samples = steps + 1;
   // A relative 1e-9 on the dynamic limits absorbs rounding of trajectories that sit exactly on them.
   c.ok = finite && c.inside_window && c.max_speed <= cfg.v_max * (1.0 + 1e-9) &&
-         c.max_acc <= cfg.a_max * (1.0 + 1e-9) && c.min_clearance_m >= grid.config().vehicle_radius;
-  OMNITOPO_ENSURES("LOCAL-4", !c.ok || (c.inside_window && c.min_clearance_m >= grid.config().vehicle_radius &&
+         c.max_acc <= cfg.a_max * (1.0 + 1e-9) && c.min_clearance_m >= grid.vehicleRadius();
+  OMNITOPO_ENSURES("LOCAL-4", !c.ok || (c.inside_window && c.min_clearance_m >= grid.vehicleRadius() &&
                                         span / static_cast<double>(std::max<std::size_t>(steps, 1)) <=
                                             cfg.sample_dt * (1.0 + 1e-12)));
   return c;

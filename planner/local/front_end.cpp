@@ -107,7 +107,7 @@ std::optional<Vec3> escapePoint(const LocalGrid& grid, const Vec3& start, const 
                                 const FrontEndConfig& cfg) {
   const double at_start = grid.clearanceBound(start);
   if (!(at_start > 0.0)) return std::nullopt;
-  const double floor = std::min(at_start, grid.config().vehicle_radius);
+  const double floor = std::min(at_start, grid.vehicleRadius());
   const auto no_nearer = [&](const Vec3& p) { return grid.clearanceBound(p) >= floor; };
   const Vec3 preferred = (toward - start).norm() > 1e-9 ? Vec3((toward - start).normalized()) : Vec3::UnitX();
   std::vector<Vec3> directions = levelDirections();

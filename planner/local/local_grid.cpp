@@ -35,7 +35,7 @@ void transform1d(const double* f, int n, double* z, int* v, double* out) {
 }
 }  // namespace
 
-Status LocalGridConfig::validate() const {
+Status LocalGridConfig::validate(double vehicle_radius) const {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(resolution)) return Error{"must be finite and positive", "local_grid.resolution"};
   if (!(positive(size_xy) && size_xy >= 4.0 * resolution))
@@ -43,7 +43,7 @@ Status LocalGridConfig::validate() const {
   if (!(positive(size_z) && size_z >= 4.0 * resolution))
     return Error{"must be finite and at least 4 cells", "local_grid.size_z"};
   if (!(std::isfinite(vehicle_radius) && vehicle_radius >= 0.0))
-    return Error{"must be finite and ≥ 0", "local_grid.vehicle_radius"};
+    return Error{"must be finite and ≥ 0", "vehicle.radius"};
   if (!(std::isfinite(bound_range_m) && bound_range_m >= vehicle_radius + resolution))
     return Error{"must be finite and ≥ vehicle_radius + resolution", "local_grid.bound_range_m"};
   if (min_support < 1) return Error{"must be at least 1", "local_grid.min_support"};
@@ -54,8 +54,9 @@ Status LocalGridConfig::validate() const {
   return Ok{};
 }
 
-LocalGrid::LocalGrid(const LocalGridConfig& cfg)
+LocalGrid::LocalGrid(const LocalGridConfig& cfg, double vehicle_radius)
     : cfg_(cfg),
+      vehicle_radius_(vehicle_radius),
       cap_xy_(static_cast<int>(std::ceil(cfg.size_xy / cfg.resolution - 1e-9))),
       cap_z_(static_cast<int>(std::ceil(cfg.size_z / cfg.resolution - 1e-9))) {
   const std::size_t cells = static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_;
@@ -67,9 +68,9 @@ LocalGrid::LocalGrid(const LocalGridConfig& cfg)
   line_v_.assign(line, 0);
 }
 
-Result<LocalGrid> LocalGrid::create(const LocalGridConfig& cfg) {
-  if (Status s = cfg.validate(); !s) return s.error();
-  return LocalGrid(cfg);
+Result<LocalGrid> LocalGrid::create(const LocalGridConfig& cfg, double vehicle_radius) {
+  if (Status s = cfg.validate(vehicle_radius); !s) return s.error();
+  return LocalGrid(cfg, vehicle_radius);
 }
 
 std::size_t LocalGrid::bytes() const {
@@ -92,7 +93,7 @@ Status LocalGrid::build(const Frame& frame, const std::optional<Eigen::AlignedBo
   Vec3 hi = lo + 2.0 * half;
   // Beyond a face of the bounds the grid reaches faceMargin(), so that what lies just outside the bounds is seen
   // and the usable window can come within boundsMargin() of the face.
-  const double margin = cfg_.faceMargin();
+  const double margin = faceMargin();
   if (bounds_W) {
     lo = lo.cwiseMax(bounds_W->min() - Vec3::Constant(margin));
     hi = hi.cwiseMin(bounds_W->max() + Vec3::Constant(margin));
@@ -316,7 +317,7 @@ double LocalGrid::clearanceBound(const Vec3& p_W) const {
 }
 
 bool LocalGrid::free(const Vec3& p_W, double margin) const {
-  return inside(p_W) && clearanceBound(p_W) >= cfg_.vehicle_radius + margin;
+  return inside(p_W) && clearanceBound(p_W) >= vehicle_radius_ + margin;
 }
 
 std::optional<Vec3> LocalGrid::nearestOccupiedBruteForce(const Vec3& p_W) const {
@@ -332,7 +333,7 @@ std::optional<Vec3> LocalGrid::nearestOccupiedBruteForce(const Vec3& p_W) const 
 void LocalGrid::checkInvariants() const {
   OMNITOPO_INVARIANT("LOCAL-1", nx_ >= 1 && ny_ >= 1 && nz_ >= 1 && nx_ <= cap_xy_ && ny_ <= cap_xy_ && nz_ <= cap_z_);
   OMNITOPO_INVARIANT("LOCAL-1", cells_.size() == static_cast<std::size_t>(cap_xy_) * cap_xy_ * cap_z_);
-  const Vec3 in(Vec3::Constant(cfg_.faceMargin() - 1e-9));
+  const Vec3 in(Vec3::Constant(faceMargin() - 1e-9));
   OMNITOPO_INVARIANT(
       "LOCAL-1",
       window_.isEmpty() ||

@@ -29,16 +29,14 @@ struct LocalGridConfig {
   double size_xy = 6.0;          ///< window side in x and y, metres
   double size_z = 2.0;           ///< window height, metres (level flight: a metre above and below the body)
   double resolution = 0.1;       ///< cell side, metres
-  double vehicle_radius = 0.15;  ///< metres; free space is at least this far from every occupied cell
   double bound_range_m = 0.5;    ///< clearanceBound is exact up to this distance (less half a cell diagonal)
   int min_support = 2;           ///< points a cell's 3x3x3 neighbourhood needs to be an obstacle (1: every point)
   double near_support_m2 = 1.0;  ///< and at range r from the body at least near_support_m2 / r² of them (0: off)
-  /// The usable window keeps this far from the grid's faces: one radius and one cell, metres.
-  double faceMargin() const { return vehicle_radius + resolution; }
-  /// And this far inside the flight bounds' faces, beyond which the grid reaches faceMargin(): half a cell, metres.
+  /// The usable window keeps this far inside the flight bounds' faces, beyond which the grid reaches
+  /// LocalGrid::faceMargin(): half a cell, metres.
   double boundsMargin() const { return 0.5 * resolution; }
-  /// Names the bad field.
-  Status validate() const;
+  /// Names the bad field; vehicle_radius (metres, VehicleLimits::radius) is the clearance free space keeps.
+  Status validate(double vehicle_radius) const;
 };
 
 /// Counts of the last build.
@@ -53,8 +51,9 @@ struct LocalGridStats {
 /// A sliding-window occupancy grid with its distance field, rebuilt from each frame.
 class LocalGrid : public trajopt::ClearanceField {
  public:
-  /// Error when cfg is invalid.
-  static Result<LocalGrid> create(const LocalGridConfig& cfg);
+  /// Free space keeps vehicle_radius (metres, VehicleLimits::radius) from every occupied cell. Error when cfg is
+  /// invalid for it.
+  static Result<LocalGrid> create(const LocalGridConfig& cfg, double vehicle_radius);
 
   /// Rebuild from this frame only: the window is centred on the body (aligned to the resolution), clipped to
   /// bounds_W grown by faceMargin() when given (the flight volume), and the usable window to bounds_W shrunk by
@@ -86,6 +85,10 @@ class LocalGrid : public trajopt::ClearanceField {
   std::optional<Vec3> nearestOccupiedBruteForce(const Vec3& p_W) const;
 
   const LocalGridConfig& config() const { return cfg_; }
+  /// Metres: free space is at least this far from every occupied cell.
+  double vehicleRadius() const { return vehicle_radius_; }
+  /// The usable window keeps this far from the grid's faces: one radius and one cell, metres.
+  double faceMargin() const { return vehicle_radius_ + cfg_.resolution; }
   const LocalGridStats& stats() const { return stats_; }
   /// Bytes held (capacity of the buffers; constant after create()).
   std::size_t bytes() const;
@@ -93,7 +96,7 @@ class LocalGrid : public trajopt::ClearanceField {
   void checkInvariants() const;
 
  private:
-  explicit LocalGrid(const LocalGridConfig& cfg);
+  LocalGrid(const LocalGridConfig& cfg, double vehicle_radius);
   static constexpr int kBlock = 4;  // side of the blocks that say whether any of their cells is occupied
   int blocksXY() const { return (cap_xy_ + kBlock - 1) / kBlock; }
   std::size_t blockIndex(int i, int j, int k) const {
@@ -105,6 +108,7 @@ class LocalGrid : public trajopt::ClearanceField {
   double dist2At(int i, int j, int k) const;
 
   LocalGridConfig cfg_;
+  double vehicle_radius_ = 0.0;
   int cap_xy_ = 0, cap_z_ = 0;    // capacity in cells
   int nx_ = 0, ny_ = 0, nz_ = 0;  // cells in use
   Vec3 origin_ = Vec3::Zero();    // corner of cell (0, 0, 0)

@@ -12,27 +12,27 @@ bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 bool fraction(double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; }
 }  // namespace
 
-Status LocalPlannerConfig::validate() const {
-  if (Status s = grid.validate(); !s) return s;
+Status LocalPlannerConfig::validate(const VehicleLimits& limits) const {
+  if (Status s = limits.validate(); !s) return s;
+  if (Status s = grid.validate(limits.radius); !s) return s;
   if (Status s = front_end.validate(); !s) return s;
   if (Status s = optimiser.validate(); !s) return s;
-  if (!(std::isfinite(weights.smoothness) && weights.smoothness >= 0.0 && std::isfinite(weights.guide) &&
-        weights.guide >= 0.0 && std::isfinite(weights.clearance) && weights.clearance >= 0.0 &&
-        std::isfinite(weights.feasibility) && weights.feasibility >= 0.0))
-    return Error{"must be finite and ≥ 0", "local_planner.weights"};
-  if (!positive(v_max)) return Error{"must be finite and positive", "local_planner.v_max"};
-  if (!positive(a_max)) return Error{"must be finite and positive", "local_planner.a_max"};
+  const auto weight = [](double w) { return std::isfinite(w) && w >= 0.0; };
+  if (!weight(weights.smoothness)) return Error{"must be finite and ≥ 0", "local_planner.weights.smoothness"};
+  if (!weight(weights.guide)) return Error{"must be finite and ≥ 0", "local_planner.weights.guide"};
+  if (!weight(weights.clearance)) return Error{"must be finite and ≥ 0", "local_planner.weights.clearance"};
+  if (!weight(weights.feasibility)) return Error{"must be finite and ≥ 0", "local_planner.weights.feasibility"};
   if (!fraction(limit_fraction)) return Error{"must be in (0, 1]", "local_planner.limit_fraction"};
   if (!fraction(cruise_fraction)) return Error{"must be in (0, 1]", "local_planner.cruise_fraction"};
   if (!positive(knot_interval_s)) return Error{"must be finite and positive", "local_planner.knot_interval_s"};
-  if (!positive(clearance_hard_m) || clearance_hard_m < grid.vehicle_radius)
-    return Error{"must be finite and ≥ grid.vehicle_radius", "local_planner.clearance_hard_m"};
+  if (!positive(clearance_hard_m) || clearance_hard_m < limits.radius)
+    return Error{"must be finite and ≥ the vehicle's radius", "local_planner.clearance_hard_m"};
   if (!(std::isfinite(clearance_safe_m) && clearance_safe_m >= clearance_hard_m))
     return Error{"must be finite and ≥ clearance_hard_m", "local_planner.clearance_safe_m"};
   if (attempts < 1) return Error{"must be at least 1", "local_planner.attempts"};
   // A free end velocity is followed by braking, which must fit between the clipped end and the window's faces.
-  const double v_lim = limit_fraction * v_max;
-  if (front_end.window_edge_m < v_lim * v_lim / (2.0 * a_max))
+  const double v_lim = limit_fraction * limits.v_max;
+  if (front_end.window_edge_m < v_lim * v_lim / (2.0 * limits.a_max))
     return Error{"must leave room to brake from limit_fraction * v_max at a_max",
                  "local_planner.front_end.window_edge_m"};
   if (!(std::isfinite(field_margin_m) && field_margin_m >= clearance_safe_m))
@@ -44,29 +44,32 @@ Status LocalPlannerConfig::validate() const {
   return Ok{};
 }
 
-LocalPlanner::LocalPlanner(const LocalPlannerConfig& cfg, LocalGrid grid, std::function<double()> clock)
+LocalPlanner::LocalPlanner(const LocalPlannerConfig& cfg, const VehicleLimits& limits, LocalGrid grid,
+                           std::function<double()> clock)
     : cfg_(cfg),
+      limits_(limits),
       grid_(std::move(grid)),
       clock_(std::move(clock)),
       optimiser_(trajopt::makeOptimiser(cfg.backend, cfg.optimiser)) {}
 
-Result<LocalPlanner> LocalPlanner::create(const LocalPlannerConfig& cfg, std::function<double()> clock) {
-  if (Status s = cfg.validate(); !s) return s.error();
+Result<LocalPlanner> LocalPlanner::create(const LocalPlannerConfig& cfg, const VehicleLimits& limits,
+                                          std::function<double()> clock) {
+  if (Status s = cfg.validate(limits); !s) return s.error();
   if (!clock) return Error{"a clock is needed to time the stages", "local_planner.clock"};
-  auto grid = LocalGrid::create(cfg.grid);
+  auto grid = LocalGrid::create(cfg.grid, limits.radius);
   if (!grid.ok()) return grid.error();
-  return LocalPlanner(cfg, std::move(grid).value(), std::move(clock));
+  return LocalPlanner(cfg, limits, std::move(grid).value(), std::move(clock));
 }
 
 std::size_t LocalPlanner::bytes() const { return grid_.bytes() + (kept_ ? kept_->bytes() : 0); }
 
 std::optional<Trajectory> LocalPlanner::optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
                                                  double time_scale, LocalPlanStats& stats) {
-  const double a_ref = 0.5 * cfg_.limit_fraction * cfg_.a_max;
+  const double a_ref = 0.5 * cfg_.limit_fraction * limits_.a_max;
   const Vec3 dir = (path.back() - path.front()).norm() > 0.0 ? Vec3((path[1] - path[0]).normalized()) : Vec3::Zero();
   const double stop_time = s.v.norm() / a_ref;
-  const ReferenceTiming timing(path, std::max(0.0, s.v.dot(dir)), cfg_.cruise_fraction * cfg_.v_max, a_ref, end_at_rest,
-                               std::max(4.0 * 0.5 * cfg_.knot_interval_s, stop_time), time_scale);
+  const ReferenceTiming timing(path, std::max(0.0, s.v.dot(dir)), cfg_.cruise_fraction * limits_.v_max, a_ref,
+                               end_at_rest, std::max(4.0 * 0.5 * cfg_.knot_interval_s, stop_time), time_scale);
   const int spans = std::max(4, static_cast<int>(std::ceil(timing.duration() / cfg_.knot_interval_s)));
   trajopt::SplineProblem prob;
   prob.p0 = s.p;
@@ -76,8 +79,8 @@ std::optional<Trajectory> LocalPlanner::optimise(const VehicleState& s, const st
   prob.end_at_rest = end_at_rest;
   prob.dt = timing.duration() / spans;
   for (int k = 0; k < spans + 3; ++k) prob.reference.push_back(timing.at((k - 1) * prob.dt));
-  prob.v_max = cfg_.limit_fraction * cfg_.v_max;
-  prob.a_max = cfg_.limit_fraction * cfg_.a_max;
+  prob.v_max = cfg_.limit_fraction * limits_.v_max;
+  prob.a_max = cfg_.limit_fraction * limits_.a_max;
   prob.clearance_safe = cfg_.clearance_safe_m;
   prob.clearance_hard = cfg_.clearance_hard_m;
   prob.weights = cfg_.weights;
@@ -96,19 +99,20 @@ std::optional<Trajectory> LocalPlanner::optimise(const VehicleState& s, const st
   OMNITOPO_ENSURES(
       "LOCAL-5", (traj.value().position(s.t) - s.p).norm() < 1e-6 && (traj.value().velocity(s.t) - s.v).norm() < 1e-6);
   // A free end velocity is followed by braking, so that the trajectory as flown ends at rest.
-  return end_at_rest ? traj.value() : traj.value().brakeAt(traj.value().endTime(), cfg_.a_max);
+  return end_at_rest ? traj.value() : traj.value().brakeAt(traj.value().endTime(), limits_.a_max);
 }
 
-CertificateConfig LocalPlanner::certificateConfig() const { return {cfg_.v_max, cfg_.a_max, cfg_.sample_dt}; }
+CertificateConfig LocalPlanner::certificateConfig() const { return {limits_.v_max, limits_.a_max, cfg_.sample_dt}; }
 
 void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path, LocalPlan& out) const {
   const CertificateConfig cc = certificateConfig();
-  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
+  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, limits_.a_max);
   out.stats.failed = true;
   if (path.size() >= 2) {
     std::vector<Vec3> points{stop.endPosition()};
     points.insert(points.end(), path.begin() + 1, path.end());
-    auto follow = Trajectory::restToRest(points, stop.endTime(), cfg_.follower_speed_fraction * cfg_.v_max, cfg_.a_max);
+    auto follow =
+        Trajectory::restToRest(points, stop.endTime(), cfg_.follower_speed_fraction * limits_.v_max, limits_.a_max);
     if (follow.ok()) {
       const Trajectory t = stop.then(follow.value());
       const Certificate c = certify(t, grid_, cc, s.t);
@@ -127,12 +131,12 @@ void LocalPlanner::fallBack(const VehicleState& s, const std::vector<Vec3>& path
 
 bool LocalPlanner::escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const {
   CertificateConfig cc = certificateConfig();
-  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, cfg_.a_max);
+  const Trajectory stop = Trajectory::stop(s.p, s.v, s.t, limits_.a_max);
   const Vec3 from = stop.endPosition();
   const std::optional<Vec3> to = escapePoint(grid_, from, joinGuide(from, guide)[1], cfg_.front_end);
   if (!to) return false;
   auto out_of =
-      Trajectory::restToRest({from, *to}, stop.endTime(), cfg_.follower_speed_fraction * cfg_.v_max, cfg_.a_max);
+      Trajectory::restToRest({from, *to}, stop.endTime(), cfg_.follower_speed_fraction * limits_.v_max, limits_.a_max);
   if (!out_of.ok()) return false;
   const Trajectory t = stop.then(out_of.value());
   // Everything but the clearance, which may not fall below the start's (the certificate's own minimum); its
@@ -166,10 +170,10 @@ Result<LocalPlan> LocalPlanner::plan(const Frame& frame, const VehicleState& sta
   const CertificateConfig cc = certificateConfig();
   auto finish = [&](LocalPlan& plan) {
     const Certificate& c = plan.certificate;
-    OMNITOPO_ENSURES("LOCAL-6", (plan.trajectory.position(state.t) - state.p).norm() < 1e-6 &&
-                                    (!c.ok || (c.inside_window && c.max_speed <= cfg_.v_max * (1.0 + 1e-9) &&
-                                               c.max_acc <= cfg_.a_max * (1.0 + 1e-9) &&
-                                               c.min_clearance_m >= cfg_.grid.vehicle_radius)));
+    OMNITOPO_ENSURES("LOCAL-6",
+                     (plan.trajectory.position(state.t) - state.p).norm() < 1e-6 &&
+                         (!c.ok || (c.inside_window && c.max_speed <= limits_.v_max * (1.0 + 1e-9) &&
+                                    c.max_acc <= limits_.a_max * (1.0 + 1e-9) && c.min_clearance_m >= limits_.radius)));
     plan.stats.total_ms = (clock_() - t_begin) * 1e3;
     return std::move(plan);
   };

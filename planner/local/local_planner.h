@@ -8,7 +8,7 @@
 // after the grid) and re-plans when it is blocked by new depth, when the guide's last point (the target)
 // changes, or when less than keep_min_remaining_s of the optimised part is left (the periodic re-plan).
 //
-//   // member, once:  LocalPlanner lp_ = LocalPlanner::create(cfg.local, clock_).value();  (create() is a Result)
+//   // member, once:  LocalPlanner lp_ = LocalPlanner::create(cfg.local, limits, clock_).value();  (a Result)
 //   const double t = frame.stamp_s;
 //   const VehicleState s{t, trajectory_.position(t), trajectory_.velocity(t), trajectory_.acceleration(t)};
 //   std::vector<Vec3> guide;                        // node path to the target, world frame, ≥ 1 point
@@ -47,19 +47,18 @@
 #include "planner/local/certificate.h"
 #include "planner/local/front_end.h"
 #include "planner/local/local_grid.h"
+#include "planner/vehicle_limits.h"
 #include "solvers/trajectory/optimiser.h"
 
 namespace omnitopo::planner {
 
-/// Everything the local planner needs; validate() before use. Defaults: the paper's 2 m/s, 2 m/s², NLopt.
+/// Everything the local planner needs besides the vehicle's limits; validate() before use. Defaults: NLopt.
 struct LocalPlannerConfig {
   LocalGridConfig grid;
   FrontEndConfig front_end;
   trajopt::Backend backend = trajopt::Backend::NLopt;
   trajopt::OptimiserOptions optimiser;
   trajopt::Weights weights;
-  double v_max = 2.0;                    ///< m/s, certified
-  double a_max = 2.0;                    ///< m/s², certified
   double limit_fraction = 0.9;           ///< the optimiser's control polygon aims at this fraction of the limits
   double cruise_fraction = 0.8;          ///< the reference timing cruises at this fraction of v_max
   double knot_interval_s = 0.3;          ///< B-spline knot interval the timing aims at, seconds
@@ -70,8 +69,8 @@ struct LocalPlannerConfig {
   double follower_speed_fraction = 0.5;  ///< speed of the Follower fallback, fraction of v_max
   double sample_dt = 0.01;               ///< certificate sampling, seconds
   double keep_min_remaining_s = 1.0;     ///< fast path: keep the last plan while this much of it is left
-  /// Names the bad field.
-  Status validate() const;
+  /// Names the bad field; the limits are the vehicle's (certified: v_max, a_max, and clearance ≥ radius).
+  Status validate(const VehicleLimits& limits) const;
 };
 
 /// The state the new trajectory starts from (world frame).
@@ -116,8 +115,10 @@ struct LocalPlan {
 /// The local planner; holds its grid and the last certified plan between calls.
 class LocalPlanner {
  public:
-  /// clock: monotonic seconds, used only to time the stages (never to decide anything).
-  static Result<LocalPlanner> create(const LocalPlannerConfig& cfg, std::function<double()> clock);
+  /// limits: what every returned certificate checks; clock: monotonic seconds, used only to time the stages
+  /// (never to decide anything).
+  static Result<LocalPlanner> create(const LocalPlannerConfig& cfg, const VehicleLimits& limits,
+                                     std::function<double()> clock);
 
   /// Plan from `state` along `guide_W` (the global node path, ≥ 1 point) using only `frame`'s points; ends at
   /// rest when the front-end path is not cut (FrontEndPath::cut) and is_final_target. bounds_W: the flight
@@ -128,11 +129,13 @@ class LocalPlanner {
 
   const LocalGrid& grid() const { return grid_; }
   const LocalPlannerConfig& config() const { return cfg_; }
+  const VehicleLimits& limits() const { return limits_; }
   /// Bytes held: the grid, the kept plan.
   std::size_t bytes() const;
 
  private:
-  LocalPlanner(const LocalPlannerConfig& cfg, LocalGrid grid, std::function<double()> clock);
+  LocalPlanner(const LocalPlannerConfig& cfg, const VehicleLimits& limits, LocalGrid grid,
+               std::function<double()> clock);
   // One optimisation of the front-end path; nullopt when the backend could not run.
   std::optional<Trajectory> optimise(const VehicleState& s, const std::vector<Vec3>& path, bool end_at_rest,
                                      double time_scale, LocalPlanStats& stats);
@@ -143,6 +146,7 @@ class LocalPlanner {
   bool escape(const VehicleState& s, const std::vector<Vec3>& guide, LocalPlan& out) const;
 
   LocalPlannerConfig cfg_;
+  VehicleLimits limits_;
   LocalGrid grid_;
   std::function<double()> clock_;
   std::unique_ptr<trajopt::TrajectoryOptimiser> optimiser_;

@@ -18,7 +18,7 @@ LocalGrid gridWith(const std::vector<Vec3>& pts_W) {
   LocalGridConfig cfg;
   cfg.min_support = 1;
   cfg.near_support_m2 = 0.0;  // single points are obstacles here
-  LocalGrid grid = LocalGrid::create(cfg).value();
+  LocalGrid grid = LocalGrid::create(cfg, 0.15).value();
   EXPECT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts_W)).ok());
   return grid;
 }
@@ -82,7 +82,7 @@ RC_GTEST_PROP(Certificate, rejectsAFlightThroughAnObstacle, ()) {
   const Trajectory t = Trajectory::restToRest({Vec3::Zero(), end}, 0.0, 1.0, 1.0).value();
   const Certificate c = certify(t, grid, kLimits, 0.0);
   RC_ASSERT(!c.ok);
-  RC_ASSERT(c.min_clearance_m < grid.config().vehicle_radius);
+  RC_ASSERT(c.min_clearance_m < grid.vehicleRadius());
 }
 
 // spec: LOCAL-4
@@ -127,7 +127,7 @@ RC_GTEST_PROP(Certificate, boundedSamplesGiveTheVerdictOfReadingEverySample, ())
   RC_ASSERT(some.samples == all.samples);
   RC_ASSERT(some.ok == all.ok);
   RC_ASSERT(some.min_clearance_m <= all.min_clearance_m);
-  const double exact = std::max(bounded.exact_clearance_m, grid.config().vehicle_radius);
+  const double exact = std::max(bounded.exact_clearance_m, grid.vehicleRadius());
   if (all.min_clearance_m < exact)
     RC_ASSERT(some.min_clearance_m == all.min_clearance_m);
   else
@@ -136,7 +136,7 @@ RC_GTEST_PROP(Certificate, boundedSamplesGiveTheVerdictOfReadingEverySample, ())
   // read there reaches 0.26 m further; a level near bound_range_m leaves next to nothing to skip).
   if (pts.empty()) {
     CertificateConfig at_radius = kLimits;
-    at_radius.exact_clearance_m = grid.config().vehicle_radius;
+    at_radius.exact_clearance_m = grid.vehicleRadius();
     const Certificate free = certify(t, grid, at_radius, 0.0);
     RC_ASSERT(free.ok);
     RC_ASSERT(free.reads * 4 < free.samples);

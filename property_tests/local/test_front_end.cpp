@@ -29,7 +29,7 @@ void assertFreePolyline(const LocalGrid& grid, const std::vector<Vec3>& path, do
 LocalGrid gridOfPatchAt(const Vec3& c) {
   std::vector<Vec3> pts;
   scene::addPatch(pts, c);
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, 0.15).value();
   EXPECT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
   return grid;
 }
@@ -38,7 +38,7 @@ LocalGrid gridOfPatchAt(const Vec3& c) {
 
 // spec: LOCAL-3
 RC_GTEST_PROP(FrontEnd, pathIsFreeStartsAtTheVehicleAndStaysInTheWindow, ()) {
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, 0.15).value();
   RC_ASSERT(grid.build(scene::frameAt(Vec3::Zero(), *scene::genSpheres())).ok());
   std::vector<Vec3> guide(static_cast<std::size_t>(*rc::gen::inRange(1, 4)));
   for (Vec3& g : guide) g = genGuidePoint();
@@ -72,7 +72,7 @@ RC_GTEST_PROP(FrontEnd, pathIsFreeStartsAtTheVehicleAndStaysInTheWindow, ()) {
 TEST(FrontEnd, goesAroundAWallThatBlocksTheGuide) {
   std::vector<Vec3> pts;
   scene::addWallX(pts, 0.9, -1.0, 1.0, -1.5, 1.5);
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, 0.15).value();
   ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
   const auto r = frontEndPath(grid, Vec3::Zero(), {Vec3::Zero(), Vec3(1.7, 0, 0)}, FrontEndConfig{});
   ASSERT_TRUE(r.ok()) << r.error().describe();
@@ -96,7 +96,7 @@ namespace {
 // A grid over flight bounds 20 x 20 x 1.6 m from 0.2 m up (the window is 1.5 m high there: it keeps half a cell
 // from every bound).
 LocalGrid gridInBounds(const Vec3& body, const std::vector<Vec3>& points_W = {}) {
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, 0.15).value();
   EXPECT_TRUE(grid.build(scene::frameAt(body, points_W), Eigen::AlignedBox3d(Vec3(0, 0, 0.2), Vec3(20, 20, 1.8))).ok());
   return grid;
 }
@@ -139,7 +139,7 @@ TEST(FrontEnd, aTargetBesideAWallMovesToTheNearestFreePoint) {
   std::vector<Vec3> wall;
   scene::addWallX(wall, 2.12, -1.0, 1.0, -0.5, 0.5);
   const Vec3 start(2.0, -2.0, 0.0), target(2.0, 0.0, 0.0);
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, 0.15).value();
   ASSERT_TRUE(grid.build(scene::frameAt(start, wall)).ok());
   const FrontEndConfig cfg;
   ASSERT_FALSE(grid.free(target, cfg.margin_m));

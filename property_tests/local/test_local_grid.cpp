@@ -20,7 +20,7 @@ LocalGrid makeGrid(double size_xy = 3.0, double size_z = 1.5) {
   cfg.size_z = size_z;
   cfg.min_support = 1;
   cfg.near_support_m2 = 0.0;  // every point is an obstacle: the field is then checked against the points themselves
-  return LocalGrid::create(cfg).value();
+  return LocalGrid::create(cfg, 0.15).value();
 }
 
 // Points within ±1.2 m (x, y) and ±0.5 m (z) of the origin: inside a 3 x 3 x 1.5 m grid around it.
@@ -52,7 +52,7 @@ RC_GTEST_PROP(LocalGrid, distanceFieldIsExactAtCellCentres, ()) {
   RC_ASSERT(grid.build(scene::frameAt(Vec3::Zero(), pts, *rc::gen::inRange(0, 628) / 100.0)).ok());
   grid.computeDistanceField();
   const double r = grid.config().resolution, half_diagonal = 0.5 * std::sqrt(3.0) * r;
-  const Vec3 origin = grid.window().min() - Vec3::Constant(grid.config().vehicle_radius + r);
+  const Vec3 origin = grid.window().min() - Vec3::Constant(grid.vehicleRadius() + r);
   for (int q = 0; q < 20; ++q) {
     const Vec3 p = genPositionIn(grid.window());
     const Vec3 c = origin + r * (((p - origin) / r).array().floor() + 0.5).matrix();
@@ -72,10 +72,9 @@ TEST(LocalGrid, distanceFieldSaturatesBeyondItsSixteenBitRange) {
   cfg.size_xy = 3.2;
   cfg.size_z = 0.05;
   cfg.resolution = 0.01;
-  cfg.vehicle_radius = 0.0;
   cfg.min_support = 1;
   cfg.near_support_m2 = 0.0;
-  LocalGrid grid = LocalGrid::create(cfg).value();
+  LocalGrid grid = LocalGrid::create(cfg, 0.0).value();
   const std::size_t cells = 320u * 320u * 5u;
   EXPECT_GE(grid.bytes(), 2 * cells);  // two bytes a cell, plus blocks and line scratch
   EXPECT_LT(grid.bytes(), 2 * cells + cells / 32 + 10000);
@@ -98,7 +97,7 @@ RC_GTEST_PROP(LocalGrid, clearanceBoundNeverExceedsTheDistanceToAnyPoint, ()) {
   for (int q = 0; q < 30; ++q) {
     const Vec3 p = genPositionIn(grid.window());
     RC_ASSERT(grid.clearanceBound(p) <= nearestPoint(pts, p) + 1e-9);
-    RC_ASSERT(grid.free(p) == (grid.clearanceBound(p) >= grid.config().vehicle_radius));
+    RC_ASSERT(grid.free(p) == (grid.clearanceBound(p) >= grid.vehicleRadius()));
   }
   RC_ASSERT(grid.clearanceBound(grid.window().max() + Vec3(0.01, 0, 0)) < 0.0);
 }
@@ -125,7 +124,7 @@ RC_GTEST_PROP(LocalGrid, clearanceGradientMatchesFiniteDifferences, ()) {
   RC_ASSERT(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
   grid.computeDistanceField();
   const double r = grid.config().resolution;
-  const Vec3 origin = grid.window().min() - Vec3::Constant(grid.config().vehicle_radius + r);
+  const Vec3 origin = grid.window().min() - Vec3::Constant(grid.vehicleRadius() + r);
   for (int q = 0; q < 20; ++q) {
     const Vec3 p = genPositionIn(grid.window());
     // The field is trilinear between cell centres: skip points within 1e-4 cells of a centre plane.
@@ -210,7 +209,7 @@ TEST(LocalGrid, badPointsAreCountedNotUsed) {
 
 // spec: LOCAL-1
 TEST(LocalGrid, aLonePointIsAnOutlierAClusterAnObstacle) {
-  LocalGrid grid = LocalGrid::create(LocalGridConfig{}).value();
+  LocalGrid grid = LocalGrid::create(LocalGridConfig{}, 0.15).value();
   std::vector<Vec3> pts{Vec3(0.3, 0, 0), Vec3(-1, 0.5, 0.2), Vec3(-1.03, 0.52, 0.2)};
   ASSERT_TRUE(grid.build(scene::frameAt(Vec3::Zero(), pts)).ok());
   EXPECT_EQ(grid.stats().cells_unsupported, 1u);
@@ -231,15 +230,17 @@ TEST(LocalGrid, aLonePointIsAnOutlierAClusterAnObstacle) {
 TEST(LocalGrid, configIsValidated) {
   LocalGridConfig c;
   c.resolution = 0;
-  EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.resolution");
+  EXPECT_EQ(LocalGrid::create(c, 0.15).error().where, "local_grid.resolution");
   c = LocalGridConfig{};
   c.size_z = 0.2;
-  EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.size_z");
+  EXPECT_EQ(LocalGrid::create(c, 0.15).error().where, "local_grid.size_z");
   c = LocalGridConfig{};
   c.min_support = 0;
-  EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.min_support");
+  EXPECT_EQ(LocalGrid::create(c, 0.15).error().where, "local_grid.min_support");
   c = LocalGridConfig{};
-  c.vehicle_radius = -1;
-  EXPECT_EQ(LocalGrid::create(c).error().where, "local_grid.vehicle_radius");
-  EXPECT_EQ(LocalGrid::create(LocalGridConfig{}).value().bytes(), LocalGrid::create(LocalGridConfig{}).value().bytes());
+  EXPECT_EQ(LocalGrid::create(c, -1).error().where, "vehicle.radius");
+  c.bound_range_m = 0.2;  // less than the radius and a cell
+  EXPECT_EQ(LocalGrid::create(c, 0.15).error().where, "local_grid.bound_range_m");
+  EXPECT_EQ(LocalGrid::create(LocalGridConfig{}, 0.15).value().bytes(),
+            LocalGrid::create(LocalGridConfig{}, 0.15).value().bytes());
 }

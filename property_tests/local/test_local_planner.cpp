@@ -20,7 +20,7 @@ double fakeClock() { return 0.0; }
 LocalPlanner makePlanner(trajopt::Backend backend) {
   LocalPlannerConfig cfg;
   cfg.backend = backend;
-  return LocalPlanner::create(cfg, &fakeClock).value();
+  return LocalPlanner::create(cfg, VehicleLimits{}, &fakeClock).value();
 }
 
 Vec3 genVec(int range_cm, bool flat = false) {
@@ -31,11 +31,12 @@ Vec3 genVec(int range_cm, bool flat = false) {
 
 // The returned plan is what the certificate says, independently re-checked against the raw points.
 void checkPlan(const LocalPlanner& lp, const LocalPlan& plan, const VehicleState& s, const std::vector<Vec3>& pts) {
-  const LocalPlannerConfig& cfg = lp.config();
+  const VehicleLimits& limits = lp.limits();
   RC_ASSERT((plan.trajectory.position(s.t) - s.p).norm() < 1e-6);
   RC_ASSERT(plan.stats.failed == (plan.stats.fallback != Fallback::None));
   if (plan.stats.fallback == Fallback::Follower) RC_ASSERT(plan.certificate.ok);
-  const Certificate again = certify(plan.trajectory, lp.grid(), CertificateConfig{cfg.v_max, cfg.a_max, 0.01}, s.t);
+  const Certificate again =
+      certify(plan.trajectory, lp.grid(), CertificateConfig{limits.v_max, limits.a_max, 0.01}, s.t);
   RC_ASSERT(again.ok == plan.certificate.ok);
   if (!plan.certificate.ok) {
     RC_ASSERT(plan.stats.fallback == Fallback::Stop || plan.stats.fallback == Fallback::Escape);
@@ -45,10 +46,10 @@ void checkPlan(const LocalPlanner& lp, const LocalPlan& plan, const VehicleState
   RC_ASSERT(plan.trajectory.velocity(plan.trajectory.endTime() + 1e-9).norm() == 0.0);
   // Between the certificate's samples: every 2 ms, against the points themselves.
   for (double t = s.t; t <= plan.trajectory.endTime(); t += 0.002) {
-    RC_ASSERT(plan.trajectory.velocity(t).norm() <= cfg.v_max * (1 + 1e-6) + 2.0 * 0.01);
+    RC_ASSERT(plan.trajectory.velocity(t).norm() <= limits.v_max * (1 + 1e-6) + 2.0 * 0.01);
     double nearest = std::numeric_limits<double>::infinity();
     for (const Vec3& x : pts) nearest = std::min(nearest, (x - plan.trajectory.position(t)).norm());
-    RC_ASSERT(nearest >= cfg.grid.vehicle_radius - 0.02);
+    RC_ASSERT(nearest >= limits.radius - 0.02);
   }
 }
 
@@ -162,14 +163,18 @@ TEST(LocalPlanner, badInputIsAnError) {
   EXPECT_EQ(lp.plan(bad, VehicleState{}, {Vec3(1, 0, 0)}, true).error().where, "frame.T_W_B");
   LocalPlannerConfig c;
   c.clearance_hard_m = 0.1;
-  EXPECT_EQ(c.validate().error().where, "local_planner.clearance_hard_m");
+  EXPECT_EQ(c.validate(VehicleLimits{}).error().where, "local_planner.clearance_hard_m");
   c = LocalPlannerConfig{};
   c.front_end.window_edge_m = 0.3;  // no room to brake from 1.8 m/s before the window's face
-  EXPECT_EQ(c.validate().error().where, "local_planner.front_end.window_edge_m");
+  EXPECT_EQ(c.validate(VehicleLimits{}).error().where, "local_planner.front_end.window_edge_m");
+  // The same window edge is room enough at a lower top speed: the limits are the vehicle's, passed in.
+  EXPECT_TRUE(c.validate(VehicleLimits{0.5, 2.0, 0.15}).ok());
   c = LocalPlannerConfig{};
   c.limit_fraction = 1.5;
-  EXPECT_EQ(c.validate().error().where, "local_planner.limit_fraction");
-  EXPECT_EQ(LocalPlanner::create(LocalPlannerConfig{}, nullptr).error().where, "local_planner.clock");
+  EXPECT_EQ(c.validate(VehicleLimits{}).error().where, "local_planner.limit_fraction");
+  EXPECT_EQ(LocalPlanner::create(LocalPlannerConfig{}, VehicleLimits{}, nullptr).error().where, "local_planner.clock");
+  EXPECT_EQ(LocalPlanner::create(LocalPlannerConfig{}, VehicleLimits{2.0, 0.0, 0.15}, &fakeClock).error().where,
+            "vehicle.a_max");
   EXPECT_GT(lp.bytes(), 0u);
 }
 
@@ -235,12 +240,12 @@ TEST(LocalPlanner, startInsideTheInflatedObstacleEscapesNeverNearer) {
     const LocalPlan p = lp.plan(scene::frameAt(Vec3::Zero(), pts, 0.0, 1.0), s, {Vec3(2, 0, 0)}, true).value();
     const double at_start = lp.grid().clearanceBound(s.p);
     ASSERT_GT(at_start, 0.0);
-    ASSERT_LT(at_start, lp.config().grid.vehicle_radius);
+    ASSERT_LT(at_start, lp.limits().radius);
     EXPECT_TRUE(p.stats.failed);
     EXPECT_EQ(p.stats.fallback, Fallback::Escape);
     EXPECT_FALSE(p.certificate.ok);
     EXPECT_GE(p.certificate.min_clearance_m, at_start - 1e-12);
-    EXPECT_LE(p.certificate.max_speed, lp.config().v_max);
+    EXPECT_LE(p.certificate.max_speed, lp.limits().v_max);
     EXPECT_TRUE(lp.grid().free(p.trajectory.endPosition(), lp.config().front_end.margin_m));
     EXPECT_LE(p.trajectory.endPosition().norm(), lp.config().front_end.escape_m + 1e-9);
   }

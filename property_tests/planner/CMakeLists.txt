@@ -1,4 +1,4 @@
-foreach(name graph_search global_planner trajectory explorer guide_progress path_shortcut)
+foreach(name graph_search global_planner trajectory explorer explorer_phases guide_progress path_shortcut)
   add_executable(test_planner_${name} test_${name}.cpp)
   target_link_libraries(test_planner_${name} PRIVATE omnitopo_planner rapidcheck rapidcheck_gtest GTest::gtest_main)
   gtest_discover_tests(test_planner_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "RC_PARAMS=max_success=300")

@@ -45,7 +45,7 @@ TEST(Explorer, anEdgeFoundBlockedInFlightIsNotPlannedAgain) {
   ExplorerConfig cfg;
   cfg.local_motion = LocalMotion::Follower;  // the blocked check is the follower's (the local planner avoids)
   cfg.correction_range = 0.0;
-  Explorer ex = Explorer::create(cfg, noClock).value();
+  Explorer ex = Explorer::create(cfg, VehicleLimits{}, noClock).value();
   std::optional<Vec3> post;
   Vec3 position = Vec3::Zero();
   NodeId blocked_target;
@@ -75,7 +75,7 @@ TEST(Explorer, aWayBlockedAtTheTargetIsAVisitWhereTheVehicleStops) {
     cfg.local_motion = LocalMotion::Follower;
     cfg.correction_range = 0.0;
     cfg.blocked_visit_margin = margin;
-    Explorer ex = Explorer::create(cfg, noClock).value();
+    Explorer ex = Explorer::create(cfg, VehicleLimits{}, noClock).value();
     std::optional<Vec3> post;
     Vec3 position = Vec3::Zero(), target_W = Vec3::Zero();
     NodeId target;
@@ -120,7 +120,7 @@ TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
   NodeId north;
   Vec3 north_W = Vec3::Constant(-1e9);
   {
-    Explorer probe = Explorer::create(cfg, noClock).value();
+    Explorer probe = Explorer::create(cfg, VehicleLimits{}, noClock).value();
     ASSERT_TRUE(probe.step(frameAt(0.0, Vec3::Zero(), std::nullopt)).ok());
     for (NodeId f : probe.graph().frontierIds())
       if (const Vec3& p = probe.graph().find(f)->position_W; p.y() > north_W.y()) {
@@ -130,7 +130,7 @@ TEST(Explorer, optimisedMotionVisitsAFrontierNearTheFlightBounds) {
   }
   ASSERT_TRUE(north.valid());
   cfg.graph.bounds = Box{Vec3(-6, -6, -1), Vec3(6, north_W.y() + 0.02, 1)};
-  Explorer ex = Explorer::create(cfg, noClock).value();
+  Explorer ex = Explorer::create(cfg, VehicleLimits{}, noClock).value();
   ASSERT_TRUE(ex.step(frameAt(0.0, Vec3::Zero(), std::nullopt)).ok());
   ASSERT_EQ(ex.graph().find(north)->position_W, north_W);
   const auto open = [&] { return ex.graph().find(north) && ex.graph().find(north)->type == NodeType::Frontier; };
@@ -151,7 +151,7 @@ std::size_t waitsBeforeFirstVisit(int visit_wait_frames, bool near_return) {
   cfg.local_motion = LocalMotion::Follower;
   cfg.correction_range = 0.0;
   cfg.visit_wait_frames = visit_wait_frames;
-  Explorer ex = Explorer::create(cfg, noClock).value();
+  Explorer ex = Explorer::create(cfg, VehicleLimits{}, noClock).value();
   Vec3 position = Vec3::Zero();
   for (int k = 0; k < 400 && ex.stats().visits == 0; ++k) {
     const double t = 0.1 * k;
@@ -188,7 +188,7 @@ TEST(Explorer, aVisitBesideAReturnStepsAwayFromItOnce) {
     cfg.local_motion = LocalMotion::Follower;
     cfg.correction_range = 0.0;
     cfg.visit_clearance = clearance;
-    Explorer ex = Explorer::create(cfg, noClock).value();
+    Explorer ex = Explorer::create(cfg, VehicleLimits{}, noClock).value();
     Vec3 position = Vec3::Zero();
     std::optional<Vec3> first_rest;
     NodeId target;
@@ -229,7 +229,7 @@ TEST(Explorer, nodeCorrectionVisitsAnInvalidTargetWhereTheVehicleStops) {
     cfg.blocked_confirmations = 0;
     cfg.visit_clearance = 0.0;
     cfg.correction_visits = visits;
-    Explorer ex = Explorer::create(cfg, noClock).value();
+    Explorer ex = Explorer::create(cfg, VehicleLimits{}, noClock).value();
     std::optional<Vec3> post;
     Vec3 position = Vec3::Zero(), target_W = Vec3::Zero();
     NodeId target;

@@ -125,10 +125,14 @@ TEST(PathShortcut, aStraightOpenPathIsFlownWithoutStopsAndATurnBehindAWallStops)
 // spec: EXPL-7
 TEST(PathShortcut, flyingThroughNodesNeedsACorridorWiderThanTheBody) {
   ExplorerConfig cfg;
-  cfg.graph.visibility.corridor_half_width = 0.1;  // below blocked_half_width: samples could not be spaced
-  EXPECT_EQ(cfg.validate().error().where, "explorer.fly_through_nodes");
+  const VehicleLimits body;
+  cfg.graph.visibility.corridor_half_width = 0.1;  // below the body's radius: samples could not be spaced
+  EXPECT_EQ(cfg.validate(body).error().where, "explorer.fly_through_nodes");
+  cfg.graph.visibility.corridor_half_width = 0.2;  // wider than a 0.15 m body, not than a 0.2 m one
+  EXPECT_TRUE(cfg.validate(body).ok());
+  EXPECT_EQ(cfg.validate(VehicleLimits{2.0, 2.0, 0.2}).error().where, "explorer.fly_through_nodes");
   cfg.fly_through_nodes = false;
-  EXPECT_TRUE(cfg.validate().ok());
-  EXPECT_TRUE(ExplorerConfig::paperLiteral().validate().ok());
+  EXPECT_TRUE(cfg.validate(body).ok());
+  EXPECT_TRUE(ExplorerConfig::paperLiteral().validate(body).ok());
   EXPECT_FALSE(ExplorerConfig::paperLiteral().fly_through_nodes);
 }

@@ -73,3 +73,21 @@ TEST(ExploreCli, badConfigIsAClearErrorAndAGoodRunWritesItsFiles) {
     EXPECT_TRUE(report.contains(key)) << key;
   EXPECT_EQ(report["method"], "topo");
 }
+
+// spec: EXPL-9
+TEST(ExploreCli, configPrintListsEveryKeyAndReadsBack) {
+  const CliRun printed = omnitopo("config --print");
+  ASSERT_EQ(printed.exit_code, 0) << printed.output;
+  for (const char* key : {"vehicle:", "  v_max: 2  # [m/s]", "explorer:", "    descriptor:", "      min_support: 2",
+                          "    front_end:", "dense:"})
+    EXPECT_NE(printed.output.find(key), std::string::npos) << key;
+  // The printed defaults are a config: resolved over the defaults they print the same again.
+  const CliRun again = omnitopo("config --config " + writeFile("printed.yaml", printed.output));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output, printed.output);
+  const CliRun json = omnitopo("config --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  EXPECT_EQ(nlohmann::json::parse(json.output)["vehicle"]["a_max"], 2.0);
+  expectRefused("config --config " + writeFile("moved.yaml", "explorer:\n  v_max: 2.2\n"),
+                "moved.yaml:2: explorer.v_max");
+}

@@ -53,7 +53,7 @@ Outcome runIn(const sim::World& world, explore::RunConfig cfg, int blind_frames 
   auto gt = sim::GroundTruth::build(world, cfg.ground_truth).value();
   sim::CoverageTracker tracker(gt, sim::computeReachable(gt, world.start, cfg.vehicle.radius).value());
   cfg.explorer.graph.bounds = Box{world.bounds.min, world.bounds.max};
-  planner::Explorer explorer = planner::Explorer::create(cfg.explorer, now).value();
+  planner::Explorer explorer = planner::Explorer::create(cfg.explorer, cfg.vehicle, now).value();
   BlindWedge policy(explorer, 0.0, 12.0, blind_frames);
   auto counts = [&] { return std::make_pair(explorer.graph().waypointCount(), explorer.graph().frontierCount()); };
   auto rec = explore::simulate(world, gt, tracker, policy, cfg, counts);
@@ -88,8 +88,8 @@ TEST(ExploreEndToEnd, corridorWorldIsExploredWithoutCollision) {
   EXPECT_TRUE(r.rec.finished);
   EXPECT_EQ(r.rec.collisions, 0u);
   EXPECT_GE(r.rec.coverage, 0.9);
-  EXPECT_LE(r.rec.max_speed, cfg.explorer.v_max * 1.001);
-  EXPECT_LE(r.rec.max_acc, cfg.explorer.a_max * 1.05);
+  EXPECT_LE(r.rec.max_speed, cfg.vehicle.v_max * 1.001);
+  EXPECT_LE(r.rec.max_acc, cfg.vehicle.a_max * 1.05);
   EXPECT_EQ(r.report["graph"]["frontiers"], 0);
 }
 
@@ -105,9 +105,9 @@ TEST(ExploreEndToEnd, optimisedMotionFliesCertifiedTrajectoriesAndReportsThem) {
   EXPECT_EQ(tr["local_motion"], "optimised");
   EXPECT_GT(tr["local_plans"].get<int>(), 0);
   // Within the certificate's own rounding allowance (LOCAL-4: relative 1e-9; braking sits exactly on a_max).
-  EXPECT_LE(tr["certified"]["max_speed"].get<double>(), cfg.explorer.v_max * (1 + 1e-9));
-  EXPECT_LE(tr["certified"]["max_acc"].get<double>(), cfg.explorer.a_max * (1 + 1e-9));
-  EXPECT_GE(tr["certified"]["min_clearance_m"].get<double>(), cfg.explorer.local.grid.vehicle_radius);
+  EXPECT_LE(tr["certified"]["max_speed"].get<double>(), cfg.vehicle.v_max * (1 + 1e-9));
+  EXPECT_LE(tr["certified"]["max_acc"].get<double>(), cfg.vehicle.a_max * (1 + 1e-9));
+  EXPECT_GE(tr["certified"]["min_clearance_m"].get<double>(), cfg.vehicle.radius);
   EXPECT_GT(r.report["memory_bytes"]["local_grid"].get<double>(), 0.0);
 }
 
@@ -159,7 +159,7 @@ TEST(ExploreEndToEnd, sameWorldConfigAndSeedGiveTheSameReport) {
 
 // spec: EXPL-5
 TEST(ExploreEndToEnd, badFramesAreRefused) {
-  planner::Explorer ex = planner::Explorer::create(planner::ExplorerConfig{}, now).value();
+  planner::Explorer ex = planner::Explorer::create(planner::ExplorerConfig{}, planner::VehicleLimits{}, now).value();
   Frame f;
   f.stamp_s = 1.0;
   f.T_W_B.translation() = Vec3(NAN, 0, 0);
@@ -180,7 +180,7 @@ TEST(ExploreEndToEnd, aTargetNeverReachedIsRemovedAfterMaxAttempts) {
   // The vehicle never moves (every frame comes from the start): each target's trajectory ends unreached,
   // each costs an attempt, and after max_attempts each is removed; the run then ends with no frontier.
   planner::ExplorerConfig cfg;
-  planner::Explorer ex = planner::Explorer::create(cfg, now).value();
+  planner::Explorer ex = planner::Explorer::create(cfg, planner::VehicleLimits{}, now).value();
   Frame f;
   for (int k = 0; k < 720; ++k) {
     const double a = k * std::numbers::pi / 360;

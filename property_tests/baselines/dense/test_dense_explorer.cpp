@@ -32,8 +32,7 @@ CorridorRun exploreCorridor(const sim::World& world, const sim::GroundTruth& gt,
   sim::CoverageTracker tracker(gt, std::move(reachable).value());
   SensorLayout layout;
   layout.range_noise_k = noise ? rc.sensor.range_noise_k : 0.0;
-  auto ex = DenseExplorer::create(rc.dense, Box{world.bounds.min, world.bounds.max}, layout,
-                                  DenseVehicle{rc.explorer.v_max, rc.explorer.a_max, rc.vehicle.radius}, steadySeconds);
+  auto ex = DenseExplorer::create(rc.dense, Box{world.bounds.min, world.bounds.max}, layout, rc.vehicle, steadySeconds);
   EXPECT_TRUE(ex.ok()) << (ex.ok() ? "" : ex.error().describe());
   CorridorRun run;
   run.explorer = std::make_unique<DenseExplorer>(std::move(ex).value());
