@@ -43,6 +43,8 @@ struct Inbox {
     omnitopo::Vec3 p, v, a, vehicle;  // vehicle: where the simulated vehicle was when it arrived
   };
   std::vector<Received> after_fault;
+  bool last_hover = true;            // the latest setpoint was a hover (zero velocity and acceleration)
+  bool flying_at_injection = false;  // the latest setpoint before the fault was not a hover
   omnitopo::Vec3 vehicle = omnitopo::Vec3::Zero();
 };
 
@@ -146,6 +148,8 @@ int main(int argc, char** argv) {
         inbox.have_setpoint = true;
         ++inbox.setpoints;
         inbox.stamps_s.push_back(m->header.stamp.toSec());
+        const auto isZero = [](const geometry_msgs::Vector3& x) { return x.x == 0.0 && x.y == 0.0 && x.z == 0.0; };
+        inbox.last_hover = isZero(m->velocity) && isZero(m->acceleration);
         if (inbox.recording) {
           const auto vec = [](const geometry_msgs::Vector3& x) { return omnitopo::Vec3(x.x, x.y, x.z); };
           inbox.after_fault.push_back(
@@ -201,6 +205,7 @@ int main(int argc, char** argv) {
       injected = true;
       std::lock_guard<std::mutex> lock(inbox.m);
       inbox.recording = true;
+      inbox.flying_at_injection = !inbox.last_hover;
       switch (fault) {
         case FaultKind::StaleOdometry: odometry_on = false; break;
         case FaultKind::StaleClouds: clouds_on = false; break;
@@ -285,6 +290,7 @@ int main(int argc, char** argv) {
     if (fault != FaultKind::None) {
       r["fault"] = faultFigures(inbox.after_fault, published, fault_at, origin.toSec());
       r["fault"]["kind"] = fault_name;
+      r["fault"]["flying_at_injection"] = inbox.flying_at_injection;
     }
   }
   r["end"] = end;

@@ -2,8 +2,8 @@
 """The watchdogs end to end over ROS1 (spec HARN-3 through the node's topics): for each case the fake drone flies
 with omnitopo_node, then at --fault-at sim seconds injects it (stale_odometry, stale_clouds: stops publishing them;
 nan_pose, time_back: one odometry message with a NaN position or stamped 1 s back; wrong_frame: one cloud in
-another frame). Checks, in the order the setpoints arrived (no wall-clock bound): the node's setpoints go from
-flying to a hover (zero velocity and acceleration) at one point that never moves again, that point is a position
+another frame). Checks, in the order the setpoints arrived (no wall-clock bound): the node's setpoints fly until
+the injection, then go from flying to a hover (zero velocity and acceleration) at one point that never moves again, that point is a position
 the drone published as odometry, the status names the fault, and the node says it once (one ROS_ERROR). Prints
 how long after the injection, in sim time, the first hover was stamped, and how far the vehicle was from it.
 Also: a bad parameter value stops the node with the parameter's name."""
@@ -52,7 +52,8 @@ def main():
             check(f.get("flying_setpoints_after", 0) + f.get("hover_setpoints", 0) == f.get("setpoints_after", -1)
                   and f.get("hover_setpoints", 0) >= 10,
                   f"{kind}: after the injection the setpoints fly, then hover at one point and never move again")
-            check(f.get("first_hover_stamp_s", -1.0) >= args.fault_at, f"{kind}: no hover before the injection")
+            # Arrival order, not stamps: the node may take a message before the /clock of its time.
+            check(f.get("flying_at_injection") is True, f"{kind}: the setpoints flew until the injection")
             check(f.get("hold_is_a_measured_position") is True, f"{kind}: the hold is a position measured by odometry")
             alarms = [line for line in node_log.splitlines() if "ERROR" in line and "omnitopo:" in line]
             check(len(alarms) == 1 and FAULT_NAME[kind] in alarms[0],
