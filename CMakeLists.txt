@@ -20,6 +20,9 @@ option(OMNITOPO_TESTS "Build the property and example tests" ON)
 option(OMNITOPO_BENCH "Build the Google Benchmark binaries" ON)
 # Fuzz targets need clang (libFuzzer + ASan + UBSan): configure a separate build with CXX=clang++.
 option(OMNITOPO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# The ROS1 node (app/ros), bag replay (`omnitopo replay`) and export (`explore --bag`) need Debian's ROS1 packages
+# (ci/install_deps.sh installs them); OFF builds everything else. The fuzz flavour never builds ROS code.
+option(OMNITOPO_ROS "Build the ROS1 node, bag replay and export (Debian's roscpp, librosbag, gencpp)" ON)
 set(OMNITOPO_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "The data folder (worlds, tsplib): the repository's data/")
 
 if(NOT OMNITOPO_CONTRACTS MATCHES "^(abort|report)$")
@@ -27,6 +30,35 @@ if(NOT OMNITOPO_CONTRACTS MATCHES "^(abort|report)$")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(OMNITOPO_WITH_ROS OFF)
+if(OMNITOPO_ROS AND NOT OMNITOPO_FUZZ)
+  # Python with catkin_pkg and genmsg is Debian's, not the first python3 on PATH.
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+  find_package(roscpp QUIET)
+  if(roscpp_FOUND)
+    find_package(rosbag QUIET)
+  endif()
+  set(ros_missing)
+  if(NOT roscpp_FOUND)
+    list(APPEND ros_missing "roscpp (libroscpp-dev)")
+  endif()
+  if(NOT rosbag_FOUND)
+    list(APPEND ros_missing "rosbag (librosbag-dev)")
+  endif()
+  if(NOT EXISTS /usr/lib/gencpp/gen_cpp.py)
+    list(APPEND ros_missing "gencpp (python3-gencpp)")
+  endif()
+  if(ros_missing)
+    list(JOIN ros_missing ", " ros_missing)
+    message(FATAL_ERROR "ROS1 not found: ${ros_missing}. Install Debian's packages with `sudo bash "
+      "ci/install_deps.sh`, or configure with -DOMNITOPO_ROS=OFF to build without omnitopo_node, `omnitopo replay` "
+      "and `omnitopo explore --bag`.")
+  endif()
+  set(OMNITOPO_WITH_ROS ON)
+elseif(NOT OMNITOPO_FUZZ)
+  message(STATUS "OMNITOPO_ROS=OFF: no omnitopo_node, `omnitopo replay` or `omnitopo explore --bag`")
+endif()
 include(cmake/subdirs.cmake)
 
 add_library(omnitopo_options INTERFACE)

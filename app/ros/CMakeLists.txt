@@ -1,5 +1,6 @@
-# The fuzz flavour builds no ROS code (clang with sanitizers over ROS libraries built by gcc is not worth it).
-if(OMNITOPO_FUZZ)
+# Without ROS (OMNITOPO_ROS=OFF) or in the fuzz flavour (clang with sanitizers over ROS libraries built by gcc is
+# not worth it), none of this is built.
+if(NOT OMNITOPO_WITH_ROS)
   return()
 endif()
 # app/ros: the ROS1 executables. omnitopo_node (the node: harness/ros's edge over the planner) and fake_drone (the

@@ -1,12 +1,11 @@
 # harness/ros: the ROS1 adapter over the harness (Debian's roscpp and librosbag). Message packages Debian lacks
 # (quadrotor_msgs, mavros_msgs) are generated from msg/ with Debian's gencpp; the executables are in app/ros.
-# Python with catkin_pkg and genmsg is Debian's, not the first python3 on PATH.
-set(PYTHON_EXECUTABLE /usr/bin/python3)
-set(Python3_EXECUTABLE /usr/bin/python3)
-# Only roscpp and rosbag are found by package: the message packages' CMake configs pull in catkin, which takes
-# over testing and the output folders. Their headers are in /usr/include and need no library.
-find_package(roscpp REQUIRED)
-find_package(rosbag REQUIRED)
+# Only roscpp and rosbag are found by package (in the top CMakeLists.txt, with OMNITOPO_ROS): the message packages'
+# CMake configs pull in catkin, which takes over testing and the output folders. Their headers are in /usr/include
+# and need no library.
+if(NOT OMNITOPO_WITH_ROS)
+  return()
+endif()
 find_package(nlohmann_json REQUIRED)
 
 set(OMNITOPO_MSG_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)

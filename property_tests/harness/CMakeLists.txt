@@ -6,6 +6,11 @@ foreach(name supervisor odometry_buffer cloud_decoding exploration_loop)
   gtest_discover_tests(test_harness_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "RC_PARAMS=max_success=300")
 endforeach()
 
+# The ROS adapter and the tests over ROS, when it is built (OMNITOPO_ROS).
+if(NOT OMNITOPO_WITH_ROS)
+  return()
+endif()
+
 # ROS1 message headers build as C++17 only.
 add_executable(test_harness_ros_messages test_ros_messages.cpp)
 target_link_libraries(test_harness_ros_messages PRIVATE omnitopo_ros GTest::gtest_main)
