@@ -34,8 +34,11 @@ add_test(NAME bag_round_trip_maze_6x6
 set_tests_properties(bag_round_trip_maze_6x6 PROPERTIES TIMEOUT 600)
 
 # Every watchdog case end to end over ROS (fake_drone injects it; the setpoints must go to a hover at a measured
-# position and stay), and a bad parameter stopping the node by name.
+# position and stay), and a bad parameter stopping the node by name. At 2x and a 1 s (sim) odometry timeout, a
+# loaded machine must stall the node for 0.5 s of wall clock to fire a watchdog before the injection (at 4x and
+# 0.5 s it once did, within 125 ms).
 add_test(NAME watchdogs_over_ros
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/watchdogs_over_ros.py --node $<TARGET_FILE:omnitopo_node>
-          --drone $<TARGET_FILE:fake_drone> --world ${OMNITOPO_DATA_DIR}/worlds/maze_6x6.yaml --rate-factor 4)
+          --drone $<TARGET_FILE:fake_drone> --world ${OMNITOPO_DATA_DIR}/worlds/maze_6x6.yaml --rate-factor 2
+          --odometry-timeout 1.0)
 set_tests_properties(watchdogs_over_ros PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
