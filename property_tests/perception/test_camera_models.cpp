@@ -134,13 +134,16 @@ RC_GTEST_PROP(CameraModels, imageRadiusGrowsWithAngleWithinTheFieldOfView, ()) {
   const double psi = *real(0.0, 2.0 * kPi);
   const Vec2 c = *m->project(Vec3(0, 0, 1));
   double prev = -1.0;
-  for (int i = 0; i <= 200; ++i) {
+  // maxAngle() itself is where the radius stops growing, located only to its search's precision: sample below.
+  for (int i = 0; i < 200; ++i) {
     const double theta = m->maxAngle() * i / 200.0;
     const std::optional<Vec2> uv =
         m->project(Vec3(std::sin(theta) * std::cos(psi), std::sin(theta) * std::sin(psi), std::cos(theta)));
     RC_ASSERT(uv.has_value());
     const double r = (*uv - c).norm();
-    RC_ASSERT(r > prev || i == 0);
+    // Strictly growing up to rounding: near maxAngle() a model's radius flattens (CAM-1 stops where it would
+    // turn back), so neighbouring samples may agree to the last bits.
+    RC_ASSERT(i == 0 || r > prev - 1e-9 * (1.0 + prev));
     prev = r;
   }
 }
