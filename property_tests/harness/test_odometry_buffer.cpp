@@ -24,6 +24,7 @@ OdometrySample sample(double t, const Vec3& p, double yaw) {
 // spec: HARN-1
 RC_GTEST_PROP(OdometryBuffer, interpolatesBetweenTheSamplesAroundTheStamp, ()) {
   PairingConfig cfg;
+  cfg.history_s = 3.0;  // keeps every sample below (up to 28 x 0.09 s): this property is about interpolation
   OdometryBuffer buf(cfg);
   const int n = *rc::gen::inRange(2, 30);
   const double dt = 0.01 * *rc::gen::inRange(1, 10);  // within max_gap
