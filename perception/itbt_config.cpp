@@ -39,7 +39,7 @@ class ItbtParser {
  private:
   std::vector<double> counted(const YAML::Node& n, const std::string& field) {
     const std::vector<double> v = r_.numbers(n, field, 0);
-    if (v[0] != std::floor(v[0]) || v[0] < 1 || static_cast<std::size_t>(v[0]) != v.size() - 1)
+    if (!detail::isWholeIn(v[0], 1, 64) || static_cast<std::size_t>(v[0]) != v.size() - 1)
       r_.fail(n, field,
               "the first element must be the number of coefficients that follow (" + std::to_string(v.size() - 1) +
                   " follow)");
@@ -75,8 +75,7 @@ class ItbtParser {
     p.e = aff[2];
     const YAML::Node size = r_.required(node, "image_size", field);
     const std::vector<double> hw = r_.numbers(size, field + ".image_size", 2);
-    if (hw[0] != std::floor(hw[0]) || hw[1] != std::floor(hw[1]) || hw[0] < 1 || hw[1] < 1 || hw[0] > 32768 ||
-        hw[1] > 32768)
+    if (!detail::isWholeIn(hw[0], 1, 32768) || !detail::isWholeIn(hw[1], 1, 32768))
       r_.fail(size, field + ".image_size", "expected [height, width] in whole pixels, 1 to 32768");
     p.size = ImageSize{static_cast<int>(hw[1]), static_cast<int>(hw[0])};
     const YAML::Node fov = r_.required(node, "max_fov", field);

@@ -96,10 +96,9 @@ class CamchainParser {
     const YAML::Node coeffs_node = r_.required(node, "distortion_coeffs", name);
     const YAML::Node res_node = r_.required(node, "resolution", name);
     const std::vector<double> res = r_.numbers(res_node, name + ".resolution", 2);
-    ImageSize size{static_cast<int>(res[0]), static_cast<int>(res[1])};
-    if (res[0] != std::floor(res[0]) || res[1] != std::floor(res[1]) || res[0] < 1 || res[1] < 1 || res[0] > 32768 ||
-        res[1] > 32768)
+    if (!detail::isWholeIn(res[0], 1, 32768) || !detail::isWholeIn(res[1], 1, 32768))
       r_.fail(res_node, name + ".resolution", "expected [width, height] in whole pixels, 1 to 32768");
+    const ImageSize size{static_cast<int>(res[0]), static_cast<int>(res[1])};
 
     Result<CameraModelPtr> made = Error{"", ""};
     if (model == "omni") {

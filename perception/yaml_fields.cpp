@@ -79,9 +79,11 @@ double FieldReader::number(const YAML::Node& n, const std::string& field) const 
   return v;
 }
 
+bool isWholeIn(double v, double lo, double hi) { return v == std::floor(v) && v >= lo && v <= hi; }
+
 int FieldReader::integer(const YAML::Node& n, const std::string& field) const {
   const double v = number(n, field);
-  if (v != std::floor(v) || std::abs(v) > 1e9) fail(n, field, "expected an integer");
+  if (!isWholeIn(v, -1e9, 1e9)) fail(n, field, "expected an integer");
   return static_cast<int>(v);
 }
 

@@ -23,6 +23,10 @@ struct ParseError {
 /// Parses YAML text into a document: refuses more than max_bytes and brackets nested deeper than 64.
 Result<YAML::Node> loadYaml(std::string_view text, const std::string& source, std::size_t max_bytes);
 
+/// True when v is a whole number in [lo, hi]; checked before v is cast to an integer type (a cast out of
+/// range is undefined behaviour).
+bool isWholeIn(double v, double lo, double hi);
+
 class FieldReader {
  public:
   explicit FieldReader(std::string source) : source_(std::move(source)) {}
