@@ -5,7 +5,9 @@
 // simulator measured (coverage, collisions, path) with the node's last status to ~result as JSON.
 // ~fault injects one watchdog case at sim time ~fault_at_s (stale_odometry, stale_clouds: stop publishing them;
 // nan_pose, time_back: one odometry message with a NaN position or stamped 1 s back; wrong_frame: one cloud in
-// another frame), and the result says what the setpoints did after it.
+// another frame), and the result says what the setpoints did after it. ~odometry_before_clock publishes that
+// many odometry messages (stamped just before the sim clock's origin) once the node has subscribed and before
+// the clock runs, as a driver or a bag may: the node must not take them as measured long ago.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
   const double fault_at = param<double>(pnh, "fault_at_s", 20.0);
   // Once the node holds or finishes, the drone runs this much longer (sim time) to see the setpoints stay put.
   const double linger = param<double>(pnh, "linger_s", 1.0);
+  const int odometry_before_clock = param<int>(pnh, "odometry_before_clock", 0);
   auto created = omnitopo::app_ros::DroneSim::create(cfg);
   if (!created.ok()) {
     ROS_FATAL("fake_drone: %s", created.error().describe().c_str());
@@ -169,7 +172,7 @@ int main(int argc, char** argv) {
   const omnitopo::harness::ros1::TimeBase time{origin};
   rosgraph_msgs::Clock clk;
   clk.clock = origin;
-  clock_pub.publish(clk);
+  if (odometry_before_clock == 0) clock_pub.publish(clk);
   // Wait (wall time) for the node: its subscriptions to odometry and clouds, and its setpoints' publisher.
   const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(60.0);
   while (ros::ok() &&
@@ -178,8 +181,15 @@ int main(int argc, char** argv) {
       ROS_FATAL("fake_drone: no node subscribed to odom and cloud within 60 s");
       return 1;
     }
-    clock_pub.publish(clk);
+    if (odometry_before_clock == 0) clock_pub.publish(clk);
     ros::WallDuration(0.05).sleep();
+  }
+  for (int i = 0; i < odometry_before_clock; ++i) {
+    omnitopo::harness::OdometrySample early;
+    early.stamp_s = -0.5 + 0.001 * static_cast<double>(i);
+    early.T_W_B.translation() = sim.position();
+    odom_pub.publish(omnitopo::harness::ros1::odometryOf(early, time, "world", "body"));
+    ros::WallDuration(0.01).sleep();
   }
 
   const double dt = sim.physicsStepS();

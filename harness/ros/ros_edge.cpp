@@ -57,8 +57,20 @@ void RosEdge::publishSetpoint(double now) {
   ++counters_.setpoints;
 }
 
+namespace {
+
+// With use_sim_time, ros::Time::now() is 0 until the first /clock arrives: a message taken then would be
+// timed about the clock's whole value ago, and the watchdog would fire at once.
+bool clockStarted() { return !ros::Time::now().isZero(); }
+
+}  // namespace
+
 void RosEdge::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!clockStarted()) {
+    ++counters_.before_clock;
+    return;
+  }
   if (!time_) time_ = TimeBase::at(msg->header.stamp);
   ++counters_.odometry;
   const double now = nowNode();
@@ -92,6 +104,10 @@ void RosEdge::onCloud(const std_msgs::Header& header, Result<DecodedCloud> decod
   ++counters_.clouds;
   if (last_cloud_seq_ && header.seq > *last_cloud_seq_ + 1) counters_.seq_gaps += header.seq - *last_cloud_seq_ - 1;
   last_cloud_seq_ = header.seq;
+  if (!clockStarted()) {
+    ++counters_.before_clock;
+    return;
+  }
   if (!time_) return;  // no odometry yet: nothing to pair with
   const double now = nowNode();
   if (header.frame_id != cfg_.cloud_frame) {
@@ -268,7 +284,7 @@ nlohmann::json RosEdge::status(bool planner_figures) {
     j["mode"] = modeName(supervisor_.mode());
     if (auto f = supervisor_.lastFault()) j["fault"] = faultName(*f);
     const EdgeCounters& c = counters_;
-    j["odometry"] = {{"received", c.odometry}, {"rejected", c.odometry_rejected}};
+    j["odometry"] = {{"received", c.odometry}, {"rejected", c.odometry_rejected}, {"before_clock", c.before_clock}};
     j["clouds"] = {{"received", c.clouds},
                    {"paired", c.paired},
                    {"refused", c.refused},

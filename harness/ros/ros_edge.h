@@ -30,6 +30,7 @@ namespace omnitopo::harness::ros1 {
 /// Counters and timings the status topic reports.
 struct EdgeCounters {
   std::size_t odometry = 0, odometry_rejected = 0;
+  std::size_t before_clock = 0;  ///< odometry and clouds that arrived before the first /clock (sim time): ignored
   std::size_t clouds = 0, paired = 0, refused = 0, dropped = 0, decode_errors = 0, seq_gaps = 0;
   std::size_t non_finite_points = 0;
   std::size_t setpoints = 0, planned = 0;

@@ -6,6 +6,8 @@ another frame). Checks, in the order the setpoints arrived (no wall-clock bound)
 the injection, then go from flying to a hover (zero velocity and acceleration) at one point that never moves again, that point is a position
 the drone published as odometry, the status names the fault, and the node says it once (one ROS_ERROR). Prints
 how long after the injection, in sim time, the first hover was stamped, and how far the vehicle was from it.
+Every flight starts with odometry published before the sim clock runs (as a driver or a bag may): the node must
+not time it against a clock of 0, which once made a watchdog fire at take-off.
 Also: a bad parameter value stops the node with the parameter's name."""
 import argparse
 import shutil
@@ -39,7 +41,8 @@ def main():
         session.master.setParam("/test", "/use_sim_time", True)
         for kind in args.faults.split(","):
             r, _, _, node_log = fly(session, args, kind, args.fault_at + 30.0,
-                                    drone_params={"fault": kind, "fault_at_s": args.fault_at, "linger_s": 1.0})
+                                    drone_params={"fault": kind, "fault_at_s": args.fault_at, "linger_s": 1.0,
+                                                  "odometry_before_clock": 20})
             f = r.get("fault", {})
             st = r.get("node_status") or {}
             print(f"{kind}: end {r['end']}, status mode {st.get('mode')} fault {st.get('fault')}; "
