@@ -60,14 +60,25 @@ elseif(NOT OMNITOPO_FUZZ)
   message(STATUS "OMNITOPO_ROS=OFF: no omnitopo_node, `omnitopo replay` or `omnitopo explore --bag`")
 endif()
 include(cmake/subdirs.cmake)
+include(cmake/targets.cmake)
+include(cmake/install.cmake)
 
+# The include root: sources and consumers alike write #include "omnitopo/core/descriptor.h". In this build,
+# <build>/include/omnitopo/<folder> links to the source folder; the install copies the headers there.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include/omnitopo)
+foreach(dir core planner solvers sim baselines harness app perception)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir} AND NOT EXISTS ${PROJECT_BINARY_DIR}/include/omnitopo/${dir})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/include/omnitopo/${dir} SYMBOLIC)
+  endif()
+endforeach()
+
+# Our own targets' build settings, never a consumer's: linked PRIVATE into each by omnitopo_apply_options().
 add_library(omnitopo_options INTERFACE)
 target_compile_options(omnitopo_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${OMNITOPO_WERROR}>:-Werror>)
 target_compile_definitions(omnitopo_options INTERFACE
   $<$<STREQUAL:${OMNITOPO_CONTRACTS},report>:OMNITOPO_CONTRACTS_REPORT=1>
   $<$<BOOL:${OMNITOPO_CHECKED}>:OMNITOPO_CHECKED=1>)
-target_include_directories(omnitopo_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 if(OMNITOPO_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "OMNITOPO_FUZZ needs clang: configure with CXX=clang++")
@@ -93,3 +104,6 @@ endif()
 if(OMNITOPO_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+omnitopo_apply_options()
+omnitopo_export_libraries()

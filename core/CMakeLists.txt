@@ -8,4 +8,6 @@ add_library(omnitopo_core STATIC
   spatial_hash.cpp
   topo_graph.cpp
 )
-target_link_libraries(omnitopo_core PUBLIC Eigen3::Eigen omnitopo_options)
+target_link_libraries(omnitopo_core PUBLIC Eigen3::Eigen)
+target_include_directories(omnitopo_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,4 +1,6 @@
 # Tests mirror the source tree: property_tests/core, property_tests/solvers, ... each with its CMakeLists.txt.
+# The tests' own helpers are included from the source root ("property_tests/…", "fuzz/…").
+include_directories(${PROJECT_SOURCE_DIR})
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)

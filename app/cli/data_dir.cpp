@@ -11,7 +11,16 @@ namespace omnitopo::cli {
 
 std::string dataDir() {
   const char* env = std::getenv("OMNITOPO_DATA_DIR");
-  return env && *env ? env : OMNITOPO_DATA_DIR;
+  if (env && *env) return env;
+  // An installed tool finds its data beside it (<prefix>/bin/omnitopo, <prefix>/share/omnitopo); a tool in a
+  // build tree, the source tree's data/ it was configured with.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "omnitopo";
+    if (std::filesystem::is_directory(installed / "worlds", ec)) return installed.string();
+  }
+  return OMNITOPO_DATA_DIR;
 }
 
 std::vector<std::string> dataWorldNames() {

@@ -6,7 +6,8 @@
 
 namespace omnitopo::cli {
 
-/// $OMNITOPO_DATA_DIR when set and not empty, else the data folder this build was configured with.
+/// $OMNITOPO_DATA_DIR when set and not empty; else <prefix>/share/omnitopo beside an installed tool
+/// (<prefix>/bin/omnitopo); else the data folder this build was configured with.
 std::string dataDir();
 /// The world files of dataDir()/worlds, as names without ".yaml", sorted.
 std::vector<std::string> dataWorldNames();
