@@ -5,10 +5,10 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The libraries a consumer links, as omnitopo::<name> (ALIAS in this build, exported from the install).
-set(OMNITOPO_LIBRARIES core trajectory atsp trajopt ompl_front local planner sim)
+set(OMNITOPO_LIBRARIES core trajectory atsp trajopt ompl_front local planner sim perception)
 set(OMNITOPO_BUNDLES solvers)
 # The source folders whose headers are public.
-set(OMNITOPO_HEADER_FOLDERS core planner solvers sim)
+set(OMNITOPO_HEADER_FOLDERS core planner solvers sim perception)
 
 function(omnitopo_export_libraries)
   set(installed "")
@@ -53,5 +53,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # finds for a consumer of the static libraries.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libeigen3-dev, libnlopt-cxx-dev, coinor-libipopt-dev, libompl-dev, libyaml-cpp-dev, pkg-config, cmake")
+  "libeigen3-dev, libnlopt-cxx-dev, coinor-libipopt-dev, libompl-dev, libyaml-cpp-dev, libopencv-dev, pkg-config, cmake")
 include(CPack)
