@@ -1,4 +1,4 @@
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,10 +1,10 @@
-#include "core/descriptor.h"
+#include "omnitopo/core/descriptor.h"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "core/sector_math.h"
+#include "omnitopo/core/sector_math.h"
 
 namespace omnitopo {
 

@@ -1,11 +1,11 @@
-#include "core/frontier.h"
+#include "omnitopo/core/frontier.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "core/sector_math.h"
+#include "omnitopo/core/sector_math.h"
 
 namespace omnitopo {
 

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/descriptor.h"
-#include "core/visibility.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/visibility.h"
 
 namespace omnitopo {
 

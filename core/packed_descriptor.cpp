@@ -1,10 +1,10 @@
-#include "core/packed_descriptor.h"
+#include "omnitopo/core/packed_descriptor.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo {
 

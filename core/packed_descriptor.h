@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/descriptor.h"
+#include "omnitopo/core/descriptor.h"
 
 namespace omnitopo {
 

@@ -6,7 +6,7 @@
 #include <utility>
 #include <variant>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo {
 

@@ -1,9 +1,9 @@
-#include "core/spatial_hash.h"
+#include "omnitopo/core/spatial_hash.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo {
 

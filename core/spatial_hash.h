@@ -8,8 +8,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/frame.h"
-#include "core/node_id.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/node_id.h"
 
 namespace omnitopo {
 

@@ -1,4 +1,4 @@
-#include "core/topo_graph.h"
+#include "omnitopo/core/topo_graph.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,12 +8,12 @@
 #include <optional>
 #include <vector>
 
-#include "core/descriptor.h"
-#include "core/frontier.h"
-#include "core/node_id.h"
-#include "core/packed_descriptor.h"
-#include "core/spatial_hash.h"
-#include "core/visibility.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/frontier.h"
+#include "omnitopo/core/node_id.h"
+#include "omnitopo/core/packed_descriptor.h"
+#include "omnitopo/core/spatial_hash.h"
+#include "omnitopo/core/visibility.h"
 
 namespace omnitopo {
 

@@ -1,10 +1,10 @@
-#include "core/visibility.h"
+#include "omnitopo/core/visibility.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/sector_math.h"
+#include "omnitopo/core/sector_math.h"
 
 namespace omnitopo {
 

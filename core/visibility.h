@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/descriptor.h"
-#include "core/result.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo {
 

@@ -1,4 +1,4 @@
-#include "harness/cloud_decoding.h"
+#include "omnitopo/harness/cloud_decoding.h"
 
 #include <array>
 #include <cmath>

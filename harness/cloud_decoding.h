@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/frame.h"
-#include "core/result.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::harness {
 

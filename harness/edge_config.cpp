@@ -1,4 +1,4 @@
-#include "harness/edge_config.h"
+#include "omnitopo/harness/edge_config.h"
 
 #include <cmath>
 

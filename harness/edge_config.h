@@ -7,9 +7,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/result.h"
-#include "harness/odometry_buffer.h"
-#include "harness/supervisor.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/harness/odometry_buffer.h"
+#include "omnitopo/harness/supervisor.h"
 
 namespace omnitopo::harness {
 

@@ -1,4 +1,4 @@
-#include "harness/exploration_loop.h"
+#include "omnitopo/harness/exploration_loop.h"
 
 #include <algorithm>
 #include <string>

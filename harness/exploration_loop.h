@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "planner/exploration_policy.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/planner/exploration_policy.h"
 
 namespace omnitopo::harness {
 

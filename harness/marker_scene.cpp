@@ -1,12 +1,12 @@
-#include "harness/marker_scene.h"
+#include "omnitopo/harness/marker_scene.h"
 
 #include <cmath>
 #include <set>
 #include <tuple>
 
-#include "core/descriptor.h"
-#include "core/topo_graph.h"
-#include "planner/local/local_grid.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/planner/local/local_grid.h"
 
 namespace omnitopo::harness {
 

@@ -9,8 +9,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/frame.h"
-#include "planner/trajectory.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/planner/trajectory.h"
 
 namespace omnitopo {
 class TopoGraph;

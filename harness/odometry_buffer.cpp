@@ -1,4 +1,4 @@
-#include "harness/odometry_buffer.h"
+#include "omnitopo/harness/odometry_buffer.h"
 
 #include <algorithm>
 #include <cmath>

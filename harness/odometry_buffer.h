@@ -9,8 +9,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/frame.h"
-#include "core/result.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::harness {
 

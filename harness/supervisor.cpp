@@ -1,4 +1,4 @@
-#include "harness/supervisor.h"
+#include "omnitopo/harness/supervisor.h"
 
 #include <cmath>
 #include <cstdio>

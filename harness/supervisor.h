@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "planner/trajectory.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/planner/trajectory.h"
 
 namespace omnitopo::harness {
 

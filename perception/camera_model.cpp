@@ -1,8 +1,8 @@
-#include "perception/camera_model.h"
+#include "omnitopo/perception/camera_model.h"
 
 #include <cmath>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::perception {
 

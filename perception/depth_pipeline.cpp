@@ -1,4 +1,4 @@
-#include "perception/depth_pipeline.h"
+#include "omnitopo/perception/depth_pipeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::perception {
 

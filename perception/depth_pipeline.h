@@ -11,13 +11,13 @@
 
 #include <opencv2/core.hpp>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "perception/clock.h"
-#include "perception/disparity_depth.h"
-#include "perception/rig.h"
-#include "perception/stereo_matcher.h"
-#include "perception/virtual_pair.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/clock.h"
+#include "omnitopo/perception/disparity_depth.h"
+#include "omnitopo/perception/rig.h"
+#include "omnitopo/perception/stereo_matcher.h"
+#include "omnitopo/perception/virtual_pair.h"
 
 namespace omnitopo::perception {
 

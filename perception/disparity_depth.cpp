@@ -1,10 +1,10 @@
-#include "perception/disparity_depth.h"
+#include "omnitopo/perception/disparity_depth.h"
 
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::perception {
 

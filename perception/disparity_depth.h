@@ -7,9 +7,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "perception/virtual_pair.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/virtual_pair.h"
 
 namespace omnitopo::perception {
 

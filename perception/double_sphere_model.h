@@ -4,8 +4,8 @@
 
 #include <optional>
 
-#include "core/result.h"
-#include "perception/camera_model.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/camera_model.h"
 
 namespace omnitopo::perception {
 

@@ -1,10 +1,10 @@
-#include "perception/itbt_config.h"
+#include "omnitopo/perception/itbt_config.h"
 
 #include <set>
 
-#include "core/contract.h"
-#include "perception/ocam_model.h"
-#include "perception/yaml_fields.h"
+#include "omnitopo/core/contract.h"
+#include "omnitopo/perception/ocam_model.h"
+#include "omnitopo/perception/yaml_fields.h"
 
 namespace omnitopo::perception {
 

@@ -9,8 +9,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/result.h"
-#include "perception/rig.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/rig.h"
 
 namespace omnitopo::perception {
 

@@ -1,13 +1,13 @@
-#include "perception/kalibr_camchain.h"
+#include "omnitopo/perception/kalibr_camchain.h"
 
 #include <map>
 
-#include "core/contract.h"
-#include "perception/double_sphere_model.h"
-#include "perception/kannala_brandt_model.h"
-#include "perception/mei_model.h"
-#include "perception/pinhole_model.h"
-#include "perception/yaml_fields.h"
+#include "omnitopo/core/contract.h"
+#include "omnitopo/perception/double_sphere_model.h"
+#include "omnitopo/perception/kannala_brandt_model.h"
+#include "omnitopo/perception/mei_model.h"
+#include "omnitopo/perception/pinhole_model.h"
+#include "omnitopo/perception/yaml_fields.h"
 
 namespace omnitopo::perception {
 

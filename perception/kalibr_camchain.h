@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/result.h"
-#include "perception/rig.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/rig.h"
 
 namespace omnitopo::perception {
 

@@ -2,8 +2,8 @@
 // Kannala-Brandt model (OpenCV's fisheye module, Kalibr's "pinhole" + "equidistant"): the image radius is an
 // odd polynomial of the angle from the axis, theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8).
 
-#include "core/result.h"
-#include "perception/camera_model.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/camera_model.h"
 
 namespace omnitopo::perception {
 

@@ -5,9 +5,9 @@
 
 #include <optional>
 
-#include "core/result.h"
-#include "perception/camera_model.h"
-#include "perception/radtan.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/camera_model.h"
+#include "omnitopo/perception/radtan.h"
 
 namespace omnitopo::perception {
 

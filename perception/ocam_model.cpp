@@ -1,9 +1,9 @@
-#include "perception/ocam_model.h"
+#include "omnitopo/perception/ocam_model.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::perception {
 

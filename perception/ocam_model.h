@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "core/result.h"
-#include "perception/camera_model.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/camera_model.h"
 
 namespace omnitopo::perception {
 

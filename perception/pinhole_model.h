@@ -2,9 +2,9 @@
 // Pinhole model with optional radial-tangential distortion: the virtual views of a stereo pair, and Kalibr's
 // "pinhole" + "radtan" cameras.
 
-#include "core/result.h"
-#include "perception/camera_model.h"
-#include "perception/radtan.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/camera_model.h"
+#include "omnitopo/perception/radtan.h"
 
 namespace omnitopo::perception {
 

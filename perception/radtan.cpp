@@ -1,4 +1,4 @@
-#include "perception/radtan.h"
+#include "omnitopo/perception/radtan.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "perception/rig.h"
+#include "omnitopo/perception/rig.h"
 
 #include <cmath>
 #include <set>

@@ -1,6 +1,6 @@
-#include "perception/sgbm_matcher.h"
+#include "omnitopo/perception/sgbm_matcher.h"
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::perception {
 

@@ -3,8 +3,8 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "core/result.h"
-#include "perception/stereo_matcher.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/stereo_matcher.h"
 
 namespace omnitopo::perception {
 

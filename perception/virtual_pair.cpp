@@ -1,10 +1,10 @@
-#include "perception/virtual_pair.h"
+#include "omnitopo/perception/virtual_pair.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::perception {
 

@@ -9,8 +9,8 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
-#include "core/result.h"
-#include "perception/rig.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/perception/rig.h"
 
 namespace omnitopo::perception {
 

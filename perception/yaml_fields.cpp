@@ -1,4 +1,4 @@
-#include "perception/yaml_fields.h"
+#include "omnitopo/perception/yaml_fields.h"
 
 #include <cmath>
 

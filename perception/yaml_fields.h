@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 
-#include "core/result.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::perception::detail {
 

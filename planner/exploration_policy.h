@@ -6,9 +6,9 @@
 #include <cstddef>
 #include <string>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "planner/trajectory.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/planner/trajectory.h"
 
 namespace omnitopo::planner {
 

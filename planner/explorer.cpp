@@ -1,4 +1,4 @@
-#include "planner/explorer.h"
+#include "omnitopo/planner/explorer.h"
 
 #include <algorithm>
 #include <cmath>

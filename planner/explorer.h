@@ -9,12 +9,12 @@
 #include <memory>
 #include <optional>
 
-#include "core/topo_graph.h"
-#include "planner/exploration_policy.h"
-#include "planner/explorer_config.h"
-#include "planner/explorer_phases.h"
-#include "planner/explorer_stats.h"
-#include "planner/motion.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/planner/exploration_policy.h"
+#include "omnitopo/planner/explorer_config.h"
+#include "omnitopo/planner/explorer_phases.h"
+#include "omnitopo/planner/explorer_stats.h"
+#include "omnitopo/planner/motion.h"
 
 namespace omnitopo::planner {
 

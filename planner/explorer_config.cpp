@@ -1,4 +1,4 @@
-#include "planner/explorer_config.h"
+#include "omnitopo/planner/explorer_config.h"
 
 #include <cmath>
 

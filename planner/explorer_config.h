@@ -2,10 +2,10 @@
 // What the topological explorer is configured by (spec/planner.md EXPL-1 .. EXPL-8). The vehicle's limits are not
 // here: they are one VehicleLimits value passed beside this config.
 
-#include "core/topo_graph.h"
-#include "planner/global_planner.h"
-#include "planner/local/local_planner.h"
-#include "planner/vehicle_limits.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/planner/global_planner.h"
+#include "omnitopo/planner/local/local_planner.h"
+#include "omnitopo/planner/vehicle_limits.h"
 
 namespace omnitopo::planner {
 

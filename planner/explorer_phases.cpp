@@ -1,9 +1,9 @@
-#include "planner/explorer_phases.h"
+#include "omnitopo/planner/explorer_phases.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::planner {
 

@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "core/descriptor.h"
-#include "core/frame.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::planner {
 

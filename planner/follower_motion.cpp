@@ -1,11 +1,11 @@
-#include "planner/follower_motion.h"
+#include "omnitopo/planner/follower_motion.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/segment.h"
-#include "planner/path_shortcut.h"
+#include "omnitopo/core/segment.h"
+#include "omnitopo/planner/path_shortcut.h"
 
 namespace omnitopo::planner {
 

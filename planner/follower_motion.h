@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "planner/motion.h"
+#include "omnitopo/planner/motion.h"
 
 namespace omnitopo::planner {
 

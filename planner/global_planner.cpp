@@ -1,9 +1,9 @@
-#include "planner/global_planner.h"
+#include "omnitopo/planner/global_planner.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "solvers/atsp/solve.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::planner {
 

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/topo_graph.h"
-#include "planner/graph_search.h"
-#include "solvers/atsp/problem.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/planner/graph_search.h"
+#include "omnitopo/solvers/atsp/problem.h"
 
 namespace omnitopo::planner {
 

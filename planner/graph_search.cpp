@@ -1,4 +1,4 @@
-#include "planner/graph_search.h"
+#include "omnitopo/planner/graph_search.h"
 
 #include <algorithm>
 #include <functional>

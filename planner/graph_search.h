@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/topo_graph.h"
+#include "omnitopo/core/topo_graph.h"
 
 namespace omnitopo::planner {
 

@@ -1,8 +1,8 @@
-#include "planner/guide_progress.h"
+#include "omnitopo/planner/guide_progress.h"
 
-#include "core/contract.h"
-#include "core/segment.h"
-#include "planner/local/front_end.h"
+#include "omnitopo/core/contract.h"
+#include "omnitopo/core/segment.h"
+#include "omnitopo/planner/local/front_end.h"
 
 namespace omnitopo::planner {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/frame.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::planner {
 

@@ -1,7 +1,7 @@
-#include "planner/motion.h"
+#include "omnitopo/planner/motion.h"
 
-#include "planner/follower_motion.h"
-#include "planner/optimised_motion.h"
+#include "omnitopo/planner/follower_motion.h"
+#include "omnitopo/planner/optimised_motion.h"
 
 namespace omnitopo::planner {
 

@@ -10,13 +10,13 @@
 #include <utility>
 #include <vector>
 
-#include "core/topo_graph.h"
-#include "planner/exploration_policy.h"
-#include "planner/explorer_config.h"
-#include "planner/explorer_stats.h"
-#include "planner/graph_search.h"
-#include "planner/trajectory.h"
-#include "planner/vehicle_limits.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/planner/exploration_policy.h"
+#include "omnitopo/planner/explorer_config.h"
+#include "omnitopo/planner/explorer_stats.h"
+#include "omnitopo/planner/graph_search.h"
+#include "omnitopo/planner/trajectory.h"
+#include "omnitopo/planner/vehicle_limits.h"
 
 namespace omnitopo::planner {
 

@@ -1,8 +1,8 @@
-#include "planner/optimised_motion.h"
+#include "omnitopo/planner/optimised_motion.h"
 
 #include <algorithm>
 
-#include "planner/guide_progress.h"
+#include "omnitopo/planner/guide_progress.h"
 
 namespace omnitopo::planner {
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "planner/local/local_planner.h"
-#include "planner/motion.h"
+#include "omnitopo/planner/local/local_planner.h"
+#include "omnitopo/planner/motion.h"
 
 namespace omnitopo::planner {
 

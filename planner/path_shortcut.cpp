@@ -1,9 +1,9 @@
-#include "planner/path_shortcut.h"
+#include "omnitopo/planner/path_shortcut.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::planner {
 

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/topo_graph.h"
-#include "planner/graph_search.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/planner/graph_search.h"
 
 namespace omnitopo::planner {
 

@@ -1,4 +1,4 @@
-#include "planner/trajectory.h"
+#include "omnitopo/planner/trajectory.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/frame.h"
-#include "core/result.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::planner {
 

@@ -1,4 +1,4 @@
-#include "planner/vehicle_limits.h"
+#include "omnitopo/planner/vehicle_limits.h"
 
 #include <cmath>
 

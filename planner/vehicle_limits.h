@@ -3,7 +3,7 @@
 // and its certificate, the follower, the dense baseline, the simulator's collision sphere), so that no copy can
 // disagree with another.
 
-#include "core/result.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::planner {
 

@@ -1,11 +1,11 @@
-#include "sim/builtin_worlds.h"
+#include "omnitopo/sim/builtin_worlds.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
 
-#include "sim/random.h"
+#include "omnitopo/sim/random.h"
 
 namespace omnitopo::sim {
 

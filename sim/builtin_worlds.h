@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
-#include "sim/world.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/world.h"
 
 namespace omnitopo::sim {
 

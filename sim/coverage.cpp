@@ -1,4 +1,4 @@
-#include "sim/coverage.h"
+#include "omnitopo/sim/coverage.h"
 
 #include <cmath>
 #include <cstdint>

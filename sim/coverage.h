@@ -7,9 +7,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/result.h"
-#include "sim/cell_set.h"
-#include "sim/ground_truth.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/cell_set.h"
+#include "omnitopo/sim/ground_truth.h"
 
 namespace omnitopo::sim {
 

@@ -1,9 +1,9 @@
-#include "sim/geometry.h"
+#include "omnitopo/sim/geometry.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/segment.h"
+#include "omnitopo/core/segment.h"
 
 namespace omnitopo::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/ground_truth.h"
+#include "omnitopo/sim/ground_truth.h"
 
 #include <algorithm>
 #include <array>

@@ -13,10 +13,10 @@
 
 #include <Eigen/Core>
 
-#include "core/contract.h"
-#include "core/frame.h"
-#include "core/result.h"
-#include "sim/world.h"
+#include "omnitopo/core/contract.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/world.h"
 
 namespace omnitopo::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/pcd.h"
+#include "omnitopo/sim/pcd.h"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <limits>
 #include <optional>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::sim {
 

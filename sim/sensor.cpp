@@ -1,8 +1,8 @@
-#include "sim/sensor.h"
+#include "omnitopo/sim/sensor.h"
 
 #include <cmath>
 
-#include "sim/random.h"
+#include "omnitopo/sim/random.h"
 
 namespace omnitopo::sim {
 

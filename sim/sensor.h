@@ -7,10 +7,10 @@
 
 #include <Eigen/Geometry>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "sim/coverage.h"
-#include "sim/ground_truth.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/ground_truth.h"
 
 namespace omnitopo::sim {
 

@@ -1,12 +1,12 @@
-#include "sim/stl.h"
+#include "omnitopo/sim/stl.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
-#include "core/contract.h"
-#include "sim/pcd.h"
+#include "omnitopo/core/contract.h"
+#include "omnitopo/sim/pcd.h"
 
 namespace omnitopo::sim {
 

@@ -6,8 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/result.h"
-#include "sim/geometry.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/geometry.h"
 
 namespace omnitopo::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/vehicle.h"
+#include "omnitopo/sim/vehicle.h"
 
 #include <algorithm>
 #include <cmath>

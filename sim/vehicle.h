@@ -6,9 +6,9 @@
 #include <limits>
 #include <optional>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "sim/ground_truth.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/ground_truth.h"
 
 namespace omnitopo::sim {
 

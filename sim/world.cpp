@@ -1,4 +1,4 @@
-#include "sim/world.h"
+#include "omnitopo/sim/world.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "sim/geometry.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/geometry.h"
 
 namespace omnitopo::sim {
 

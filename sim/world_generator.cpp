@@ -1,4 +1,4 @@
-#include "sim/world_generator.h"
+#include "omnitopo/sim/world_generator.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,8 +9,8 @@
 #include <functional>
 #include <random>
 
-#include "sim/builtin_worlds.h"
-#include "sim/random.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/random.h"
 
 namespace omnitopo::sim {
 

@@ -1,7 +1,7 @@
-#include "sim/world_source.h"
+#include "omnitopo/sim/world_source.h"
 
-#include "sim/builtin_worlds.h"
-#include "sim/world_generator.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/world_generator.h"
 
 namespace omnitopo::sim {
 

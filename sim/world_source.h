@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/result.h"
-#include "sim/world.h"
-#include "sim/world_yaml.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/world.h"
+#include "omnitopo/sim/world_yaml.h"
 
 namespace omnitopo::sim {
 

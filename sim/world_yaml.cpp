@@ -1,4 +1,4 @@
-#include "sim/world_yaml.h"
+#include "omnitopo/sim/world_yaml.h"
 
 #include <cmath>
 #include <filesystem>
@@ -8,8 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sim/pcd.h"
-#include "sim/stl.h"
+#include "omnitopo/sim/pcd.h"
+#include "omnitopo/sim/stl.h"
 
 namespace omnitopo::sim {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/result.h"
-#include "sim/world.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/sim/world.h"
 
 namespace omnitopo::sim {
 

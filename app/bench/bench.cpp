@@ -1,4 +1,4 @@
-#include "app/bench/bench.h"
+#include "omnitopo/app/bench/bench.h"
 
 #include <sys/resource.h>
 #include <sys/utsname.h>
@@ -13,7 +13,7 @@
 #include <map>
 #include <sstream>
 
-#include "app/bench/bench_tables.h"
+#include "omnitopo/app/bench/bench_tables.h"
 
 namespace omnitopo::bench {
 

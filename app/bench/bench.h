@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "app/bench/method_run.h"
-#include "core/result.h"
+#include "omnitopo/app/bench/method_run.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::bench {
 

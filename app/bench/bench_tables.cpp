@@ -1,11 +1,11 @@
-#include "app/bench/bench_tables.h"
+#include "omnitopo/app/bench/bench_tables.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
 
-#include "app/report/line_plot.h"
+#include "omnitopo/app/report/line_plot.h"
 
 namespace omnitopo::bench {
 

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/result.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::bench {
 

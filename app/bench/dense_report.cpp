@@ -1,9 +1,9 @@
-#include "app/bench/dense_report.h"
+#include "omnitopo/app/bench/dense_report.h"
 
 #include <cmath>
 
-#include "app/explore/run_report.h"
-#include "app/report/top_down_map.h"
+#include "omnitopo/app/explore/run_report.h"
+#include "omnitopo/app/report/top_down_map.h"
 
 namespace omnitopo::bench {
 

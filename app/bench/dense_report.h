@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/explore/simulation.h"
-#include "baselines/dense/dense_explorer.h"
-#include "sim/coverage.h"
+#include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/baselines/dense/dense_explorer.h"
+#include "omnitopo/sim/coverage.h"
 
 namespace omnitopo::bench {
 

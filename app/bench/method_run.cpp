@@ -1,14 +1,14 @@
-#include "app/bench/method_run.h"
+#include "omnitopo/app/bench/method_run.h"
 
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
 
-#include "app/bench/dense_report.h"
-#include "app/explore/run_report.h"
-#include "sim/builtin_worlds.h"
-#include "sim/world_source.h"
+#include "omnitopo/app/bench/dense_report.h"
+#include "omnitopo/app/explore/run_report.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/world_source.h"
 
 namespace omnitopo::bench {
 

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/explore/run_config.h"
-#include "app/explore/simulation.h"
-#include "sim/world.h"
+#include "omnitopo/app/explore/run_config.h"
+#include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/sim/world.h"
 
 namespace omnitopo::bench {
 

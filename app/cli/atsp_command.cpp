@@ -1,4 +1,4 @@
-#include "app/cli/atsp_command.h"
+#include "omnitopo/app/cli/atsp_command.h"
 
 #include <chrono>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/tsplib/tsplib.h"
-#include "solvers/atsp/solve.h"
+#include "omnitopo/app/tsplib/tsplib.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::cli {
 

@@ -1,16 +1,16 @@
-#include "app/cli/bag_commands.h"
+#include "omnitopo/app/cli/bag_commands.h"
 
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
-#include "app/cli/data_dir.h"
-#include "app/explore/run_report.h"
-#include "core/descriptor.h"
-#include "harness/ros/bag_files.h"
-#include "sim/sensor.h"
-#include "sim/world_source.h"
+#include "omnitopo/app/cli/data_dir.h"
+#include "omnitopo/app/explore/run_report.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/harness/ros/bag_files.h"
+#include "omnitopo/sim/sensor.h"
+#include "omnitopo/sim/world_source.h"
 
 namespace omnitopo::cli {
 

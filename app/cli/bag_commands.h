@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/bench/method_run.h"
+#include "omnitopo/app/bench/method_run.h"
 
 namespace omnitopo::cli {
 

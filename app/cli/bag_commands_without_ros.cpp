@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "app/cli/bag_commands.h"
+#include "omnitopo/app/cli/bag_commands.h"
 
 namespace omnitopo::cli {
 

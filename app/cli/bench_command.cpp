@@ -1,11 +1,11 @@
-#include "app/cli/bench_command.h"
+#include "omnitopo/app/cli/bench_command.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
-#include "app/bench/bench.h"
-#include "app/cli/data_dir.h"
+#include "omnitopo/app/bench/bench.h"
+#include "omnitopo/app/cli/data_dir.h"
 
 namespace omnitopo::cli {
 

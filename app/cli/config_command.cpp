@@ -1,10 +1,10 @@
-#include "app/cli/config_command.h"
+#include "omnitopo/app/cli/config_command.h"
 
 #include <cstdio>
 #include <memory>
 #include <string>
 
-#include "app/explore/run_config.h"
+#include "omnitopo/app/explore/run_config.h"
 
 namespace omnitopo::cli {
 

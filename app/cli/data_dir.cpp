@@ -1,11 +1,11 @@
-#include "app/cli/data_dir.h"
+#include "omnitopo/app/cli/data_dir.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
-#include "sim/builtin_worlds.h"
+#include "omnitopo/sim/builtin_worlds.h"
 
 namespace omnitopo::cli {
 

@@ -1,4 +1,4 @@
-#include "app/cli/demo_command.h"
+#include "omnitopo/app/cli/demo_command.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,10 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/descriptor.h"
-#include "core/frontier.h"
-#include "core/topo_graph.h"
-#include "core/visibility.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/frontier.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/core/visibility.h"
 
 namespace omnitopo::cli {
 namespace {

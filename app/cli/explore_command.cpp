@@ -1,4 +1,4 @@
-#include "app/cli/explore_command.h"
+#include "omnitopo/app/cli/explore_command.h"
 
 #include <unistd.h>
 
@@ -6,11 +6,11 @@
 #include <iostream>
 #include <memory>
 
-#include "app/bench/method_run.h"
-#include "app/cli/bag_commands.h"
-#include "app/cli/data_dir.h"
-#include "sim/builtin_worlds.h"
-#include "sim/world_generator.h"
+#include "omnitopo/app/bench/method_run.h"
+#include "omnitopo/app/cli/bag_commands.h"
+#include "omnitopo/app/cli/data_dir.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/world_generator.h"
 
 namespace omnitopo::cli {
 

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/cli/atsp_command.h"
-#include "app/cli/bag_commands.h"
-#include "app/cli/bench_command.h"
-#include "app/cli/config_command.h"
-#include "app/cli/demo_command.h"
-#include "app/cli/explore_command.h"
+#include "omnitopo/app/cli/atsp_command.h"
+#include "omnitopo/app/cli/bag_commands.h"
+#include "omnitopo/app/cli/bench_command.h"
+#include "omnitopo/app/cli/config_command.h"
+#include "omnitopo/app/cli/demo_command.h"
+#include "omnitopo/app/cli/explore_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"omnitopo: UAV exploration on a sparse topological map"};

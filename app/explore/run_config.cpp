@@ -1,11 +1,11 @@
-#include "app/explore/run_config.h"
+#include "omnitopo/app/explore/run_config.h"
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include "app/explore/config_tree.h"
+#include "omnitopo/app/explore/config_tree.h"
 
 namespace omnitopo::explore {
 

@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "baselines/dense/dense_explorer.h"
-#include "core/result.h"
-#include "planner/explorer.h"
-#include "planner/vehicle_limits.h"
-#include "sim/ground_truth.h"
-#include "sim/sensor.h"
+#include "omnitopo/baselines/dense/dense_explorer.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/planner/explorer.h"
+#include "omnitopo/planner/vehicle_limits.h"
+#include "omnitopo/sim/ground_truth.h"
+#include "omnitopo/sim/sensor.h"
 
 namespace omnitopo::explore {
 

@@ -2,8 +2,8 @@
 // YAML nests as the structs nest; members derived from others (the descriptor's d_max from the sensor's, the
 // seeds from --seed, the flight bounds from the world) are no keys.
 
-#include "app/explore/config_tree.h"
-#include "app/explore/run_config.h"
+#include "omnitopo/app/explore/config_tree.h"
+#include "omnitopo/app/explore/run_config.h"
 
 namespace omnitopo::explore::config {
 

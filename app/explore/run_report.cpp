@@ -1,4 +1,4 @@
-#include "app/explore/run_report.h"
+#include "omnitopo/app/explore/run_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <numeric>
 
-#include "app/report/line_plot.h"
-#include "app/report/top_down_map.h"
+#include "omnitopo/app/report/line_plot.h"
+#include "omnitopo/app/report/top_down_map.h"
 
 namespace omnitopo::explore {
 

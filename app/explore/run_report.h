@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/explore/simulation.h"
-#include "app/report/top_down_map.h"
-#include "planner/explorer.h"
-#include "sim/coverage.h"
+#include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/app/report/top_down_map.h"
+#include "omnitopo/planner/explorer.h"
+#include "omnitopo/sim/coverage.h"
 
 namespace omnitopo::explore {
 

@@ -1,10 +1,10 @@
-#include "app/explore/simulation.h"
+#include "omnitopo/app/explore/simulation.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/sensor.h"
-#include "sim/vehicle.h"
+#include "omnitopo/sim/sensor.h"
+#include "omnitopo/sim/vehicle.h"
 
 namespace omnitopo::explore {
 

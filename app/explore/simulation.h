@@ -7,11 +7,11 @@
 #include <optional>
 #include <vector>
 
-#include "app/explore/run_config.h"
-#include "harness/exploration_loop.h"
-#include "planner/exploration_policy.h"
-#include "sim/coverage.h"
-#include "sim/world.h"
+#include "omnitopo/app/explore/run_config.h"
+#include "omnitopo/harness/exploration_loop.h"
+#include "omnitopo/planner/exploration_policy.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/world.h"
 
 namespace omnitopo::explore {
 

@@ -1,4 +1,4 @@
-#include "app/report/canvas.h"
+#include "omnitopo/app/report/canvas.h"
 
 namespace omnitopo::report::detail {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "app/report/colour.h"
-#include "core/result.h"
+#include "omnitopo/app/report/colour.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::report::detail {
 

@@ -1,4 +1,4 @@
-#include "app/report/colour.h"
+#include "omnitopo/app/report/colour.h"
 
 #include <array>
 

@@ -1,4 +1,4 @@
-#include "app/report/line_plot.h"
+#include "omnitopo/app/report/line_plot.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "app/report/canvas.h"
+#include "omnitopo/app/report/canvas.h"
 
 namespace omnitopo::report {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "app/report/colour.h"
-#include "app/report/ticks.h"
-#include "core/result.h"
+#include "omnitopo/app/report/colour.h"
+#include "omnitopo/app/report/ticks.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::report {
 

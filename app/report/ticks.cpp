@@ -1,10 +1,10 @@
-#include "app/report/ticks.h"
+#include "omnitopo/app/report/ticks.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::report {
 

@@ -1,4 +1,4 @@
-#include "app/report/top_down_map.h"
+#include "omnitopo/app/report/top_down_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <limits>
 #include <numbers>
 
-#include "app/report/canvas.h"
-#include "app/report/colour.h"
-#include "app/report/ticks.h"
+#include "omnitopo/app/report/canvas.h"
+#include "omnitopo/app/report/colour.h"
+#include "omnitopo/app/report/ticks.h"
 
 namespace omnitopo::report {
 namespace {

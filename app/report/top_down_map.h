@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::report {
 

@@ -1,15 +1,15 @@
-#include "app/ros/drone_sim.h"
+#include "omnitopo/app/ros/drone_sim.h"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "app/bench/method_run.h"
-#include "app/explore/run_config.h"
-#include "sim/coverage.h"
-#include "sim/sensor.h"
-#include "sim/vehicle.h"
-#include "sim/world_source.h"
+#include "omnitopo/app/bench/method_run.h"
+#include "omnitopo/app/explore/run_config.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/sensor.h"
+#include "omnitopo/sim/vehicle.h"
+#include "omnitopo/sim/world_source.h"
 
 namespace omnitopo::app_ros {
 

@@ -25,9 +25,9 @@
 #include <tf2_msgs/TFMessage.h>
 #include <nlohmann/json.hpp>
 
-#include "app/ros/drone_sim.h"
-#include "harness/ros/conversions.h"
-#include "harness/ros/ros_edge.h"
+#include "omnitopo/app/ros/drone_sim.h"
+#include "omnitopo/harness/ros/conversions.h"
+#include "omnitopo/harness/ros/ros_edge.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "app/ros/node_params.h"
+#include "omnitopo/app/ros/node_params.h"
 
 #include <functional>
 #include <set>

@@ -8,8 +8,8 @@
 
 #include <ros/node_handle.h>
 
-#include "app/ros/node_planner.h"
-#include "harness/edge_config.h"
+#include "omnitopo/app/ros/node_planner.h"
+#include "omnitopo/harness/edge_config.h"
 
 namespace omnitopo::app_ros {
 

@@ -1,10 +1,10 @@
-#include "app/ros/node_planner.h"
+#include "omnitopo/app/ros/node_planner.h"
 
 #include <chrono>
 
-#include "app/explore/run_config.h"
-#include "core/descriptor.h"
-#include "planner/explorer.h"
+#include "omnitopo/app/explore/run_config.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/planner/explorer.h"
 
 namespace omnitopo::app_ros {
 

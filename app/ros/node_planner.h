@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/result.h"
-#include "harness/marker_scene.h"
-#include "planner/exploration_policy.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/harness/marker_scene.h"
+#include "omnitopo/planner/exploration_policy.h"
 
 namespace omnitopo::app_ros {
 

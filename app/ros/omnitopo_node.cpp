@@ -7,9 +7,9 @@
 
 #include <ros/ros.h>
 
-#include "app/ros/node_params.h"
-#include "app/ros/node_planner.h"
-#include "harness/ros/ros_edge.h"
+#include "omnitopo/app/ros/node_params.h"
+#include "omnitopo/app/ros/node_planner.h"
+#include "omnitopo/harness/ros/ros_edge.h"
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)

@@ -1,4 +1,4 @@
-#include "app/tsplib/tsplib.h"
+#include "omnitopo/app/tsplib/tsplib.h"
 
 #include <cctype>
 #include <charconv>

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/result.h"
-#include "solvers/atsp/cost_matrix.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/solvers/atsp/cost_matrix.h"
 
 namespace omnitopo::tsplib {
 

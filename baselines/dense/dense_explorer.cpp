@@ -1,10 +1,10 @@
-#include "baselines/dense/dense_explorer.h"
+#include "omnitopo/baselines/dense/dense_explorer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "solvers/atsp/solve.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::dense {
 

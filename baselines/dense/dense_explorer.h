@@ -15,12 +15,12 @@
 #include <optional>
 #include <vector>
 
-#include "baselines/dense/frame_fusion.h"
-#include "baselines/dense/frontier_map.h"
-#include "baselines/dense/nav_slice.h"
-#include "baselines/dense/viewpoint.h"
-#include "planner/exploration_policy.h"
-#include "planner/vehicle_limits.h"
+#include "omnitopo/baselines/dense/frame_fusion.h"
+#include "omnitopo/baselines/dense/frontier_map.h"
+#include "omnitopo/baselines/dense/nav_slice.h"
+#include "omnitopo/baselines/dense/viewpoint.h"
+#include "omnitopo/planner/exploration_policy.h"
+#include "omnitopo/planner/vehicle_limits.h"
 
 namespace omnitopo::dense {
 

@@ -1,4 +1,4 @@
-#include "baselines/dense/frame_fusion.h"
+#include "omnitopo/baselines/dense/frame_fusion.h"
 
 #include <cmath>
 

@@ -13,9 +13,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "baselines/dense/occupancy_grid.h"
-#include "core/frame.h"
-#include "core/result.h"
+#include "omnitopo/baselines/dense/occupancy_grid.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::dense {
 

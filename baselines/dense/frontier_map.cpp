@@ -1,4 +1,4 @@
-#include "baselines/dense/frontier_map.h"
+#include "omnitopo/baselines/dense/frontier_map.h"
 
 #include <cmath>
 

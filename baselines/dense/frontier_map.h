@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "baselines/dense/occupancy_grid.h"
+#include "omnitopo/baselines/dense/occupancy_grid.h"
 
 namespace omnitopo::dense {
 

@@ -1,4 +1,4 @@
-#include "baselines/dense/nav_slice.h"
+#include "omnitopo/baselines/dense/nav_slice.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-#include "baselines/dense/occupancy_grid.h"
+#include "omnitopo/baselines/dense/occupancy_grid.h"
 
 namespace omnitopo::dense {
 

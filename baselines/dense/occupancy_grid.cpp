@@ -1,4 +1,4 @@
-#include "baselines/dense/occupancy_grid.h"
+#include "omnitopo/baselines/dense/occupancy_grid.h"
 
 #include <cmath>
 #include <limits>

@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "baselines/dense/bitset.h"
-#include "baselines/dense/ray_cast.h"
-#include "core/result.h"
-#include "core/topo_graph.h"
+#include "omnitopo/baselines/dense/bitset.h"
+#include "omnitopo/baselines/dense/ray_cast.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/core/topo_graph.h"
 
 namespace omnitopo::dense {
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "core/frame.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::dense {
 

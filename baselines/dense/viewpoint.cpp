@@ -1,4 +1,4 @@
-#include "baselines/dense/viewpoint.h"
+#include "omnitopo/baselines/dense/viewpoint.h"
 
 #include <cmath>
 

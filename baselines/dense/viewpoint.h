@@ -6,9 +6,9 @@
 #include <cstddef>
 #include <optional>
 
-#include "baselines/dense/frame_fusion.h"
-#include "baselines/dense/frontier_map.h"
-#include "baselines/dense/nav_slice.h"
+#include "omnitopo/baselines/dense/frame_fusion.h"
+#include "omnitopo/baselines/dense/frontier_map.h"
+#include "omnitopo/baselines/dense/nav_slice.h"
 
 namespace omnitopo::dense {
 

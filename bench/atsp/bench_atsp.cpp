@@ -13,8 +13,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/tsplib/tsplib.h"
-#include "solvers/atsp/solve.h"
+#include "omnitopo/app/tsplib/tsplib.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 using namespace omnitopo;
 

@@ -17,10 +17,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/descriptor.h"
-#include "core/frontier.h"
-#include "core/topo_graph.h"
-#include "core/visibility.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/frontier.h"
+#include "omnitopo/core/topo_graph.h"
+#include "omnitopo/core/visibility.h"
 
 namespace {
 

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/local/local_planner.h"
-#include "sim/coverage.h"
-#include "sim/sensor.h"
-#include "sim/world_source.h"
+#include "omnitopo/planner/local/local_planner.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/sensor.h"
+#include "omnitopo/sim/world_source.h"
 
 namespace {
 

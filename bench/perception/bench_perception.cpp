@@ -8,9 +8,9 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "perception/depth_pipeline.h"
-#include "perception/itbt_config.h"
-#include "perception/sgbm_matcher.h"
+#include "omnitopo/perception/depth_pipeline.h"
+#include "omnitopo/perception/itbt_config.h"
+#include "omnitopo/perception/sgbm_matcher.h"
 
 namespace omnitopo::perception {
 namespace {

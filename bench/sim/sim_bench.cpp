@@ -1,9 +1,9 @@
 // Simulator figures: ground truth build, ray casting, one sensor frame, one coverage update (tunnel, 0.1 m).
 #include <benchmark/benchmark.h>
 
-#include "sim/builtin_worlds.h"
-#include "sim/coverage.h"
-#include "sim/sensor.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/sensor.h"
 
 namespace omnitopo::sim {
 namespace {

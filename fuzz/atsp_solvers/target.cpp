@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "solvers/atsp/solve.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace omnitopo::atsp;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fuzz/byte_reader.h"
-#include "harness/cloud_decoding.h"
+#include "omnitopo/harness/cloud_decoding.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   omnitopo::fuzz::ByteReader in(data, size);

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/frontier.h"
+#include "omnitopo/core/frontier.h"
 #include "fuzz/byte_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

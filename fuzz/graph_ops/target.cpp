@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/topo_graph.h"
+#include "omnitopo/core/topo_graph.h"
 #include "fuzz/byte_reader.h"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fuzz/byte_reader.h"
-#include "planner/local/local_planner.h"
+#include "omnitopo/planner/local/local_planner.h"
 
 namespace {
 using namespace omnitopo;

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "sim/ground_truth.h"
-#include "sim/world_yaml.h"
+#include "omnitopo/sim/ground_truth.h"
+#include "omnitopo/sim/world_yaml.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "core/result.h"
-#include "harness/edge_config.h"
-#include "harness/exploration_loop.h"
-#include "harness/marker_scene.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/harness/edge_config.h"
+#include "omnitopo/harness/exploration_loop.h"
+#include "omnitopo/harness/marker_scene.h"
 
 namespace omnitopo::harness {
 

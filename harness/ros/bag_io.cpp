@@ -8,9 +8,9 @@
 #include <rosbag/view.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "harness/ros/bag_files.h"
-#include "harness/ros/conversions.h"
-#include "harness/ros/markers.h"
+#include "omnitopo/harness/ros/bag_files.h"
+#include "omnitopo/harness/ros/conversions.h"
+#include "omnitopo/harness/ros/markers.h"
 
 namespace omnitopo::harness {
 

@@ -1,4 +1,4 @@
-#include "harness/ros/conversions.h"
+#include "omnitopo/harness/ros/conversions.h"
 
 #include <cstring>
 

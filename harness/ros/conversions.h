@@ -13,10 +13,10 @@
 #include <sensor_msgs/PointCloud.h>
 #include <sensor_msgs/PointCloud2.h>
 
-#include "harness/cloud_decoding.h"
-#include "harness/odometry_buffer.h"
-#include "harness/supervisor.h"
-#include "planner/trajectory.h"
+#include "omnitopo/harness/cloud_decoding.h"
+#include "omnitopo/harness/odometry_buffer.h"
+#include "omnitopo/harness/supervisor.h"
+#include "omnitopo/planner/trajectory.h"
 
 namespace omnitopo::harness::ros1 {
 

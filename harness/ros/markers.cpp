@@ -1,4 +1,4 @@
-#include "harness/ros/markers.h"
+#include "omnitopo/harness/ros/markers.h"
 
 namespace omnitopo::harness::ros1 {
 

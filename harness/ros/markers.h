@@ -6,8 +6,8 @@
 
 #include <visualization_msgs/MarkerArray.h>
 
-#include "harness/marker_scene.h"
-#include "harness/ros/conversions.h"
+#include "omnitopo/harness/marker_scene.h"
+#include "omnitopo/harness/ros/conversions.h"
 
 namespace omnitopo::harness::ros1 {
 

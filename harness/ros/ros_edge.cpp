@@ -1,4 +1,4 @@
-#include "harness/ros/ros_edge.h"
+#include "omnitopo/harness/ros/ros_edge.h"
 
 #include <algorithm>
 #include <chrono>

@@ -17,13 +17,13 @@
 #include <std_srvs/Trigger.h>
 #include <nlohmann/json.hpp>
 
-#include "harness/edge_config.h"
-#include "harness/exploration_loop.h"
-#include "harness/marker_scene.h"
-#include "harness/odometry_buffer.h"
-#include "harness/ros/conversions.h"
-#include "harness/ros/markers.h"
-#include "harness/supervisor.h"
+#include "omnitopo/harness/edge_config.h"
+#include "omnitopo/harness/exploration_loop.h"
+#include "omnitopo/harness/marker_scene.h"
+#include "omnitopo/harness/odometry_buffer.h"
+#include "omnitopo/harness/ros/conversions.h"
+#include "omnitopo/harness/ros/markers.h"
+#include "omnitopo/harness/supervisor.h"
 
 namespace omnitopo::harness::ros1 {
 

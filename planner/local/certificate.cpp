@@ -1,4 +1,4 @@
-#include "planner/local/certificate.h"
+#include "omnitopo/planner/local/certificate.h"
 
 #include <algorithm>
 #include <cmath>

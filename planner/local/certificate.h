@@ -5,9 +5,9 @@
 
 #include <cstddef>
 
-#include "core/result.h"
-#include "planner/local/local_grid.h"
-#include "planner/trajectory.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/planner/local/local_grid.h"
+#include "omnitopo/planner/trajectory.h"
 
 namespace omnitopo::planner {
 

@@ -1,4 +1,4 @@
-#include "planner/local/front_end.h"
+#include "omnitopo/planner/local/front_end.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <optional>
 
-#include "core/segment.h"
+#include "omnitopo/core/segment.h"
 
 namespace omnitopo::planner {
 

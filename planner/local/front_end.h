@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "core/result.h"
-#include "planner/local/local_grid.h"
-#include "solvers/ompl_front/rrt_connect.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/planner/local/local_grid.h"
+#include "omnitopo/solvers/ompl_front/rrt_connect.h"
 
 namespace omnitopo::planner {
 

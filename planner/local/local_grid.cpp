@@ -1,4 +1,4 @@
-#include "planner/local/local_grid.h"
+#include "omnitopo/planner/local/local_grid.h"
 
 #include <algorithm>
 #include <cmath>

@@ -18,9 +18,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/frame.h"
-#include "core/result.h"
-#include "solvers/trajectory/clearance_field.h"
+#include "omnitopo/core/frame.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/solvers/trajectory/clearance_field.h"
 
 namespace omnitopo::planner {
 

@@ -1,9 +1,9 @@
-#include "planner/local/local_planner.h"
+#include "omnitopo/planner/local/local_planner.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planner/local/reference_timing.h"
+#include "omnitopo/planner/local/reference_timing.h"
 
 namespace omnitopo::planner {
 

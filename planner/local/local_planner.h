@@ -44,11 +44,11 @@
 #include <optional>
 #include <vector>
 
-#include "planner/local/certificate.h"
-#include "planner/local/front_end.h"
-#include "planner/local/local_grid.h"
-#include "planner/vehicle_limits.h"
-#include "solvers/trajectory/optimiser.h"
+#include "omnitopo/planner/local/certificate.h"
+#include "omnitopo/planner/local/front_end.h"
+#include "omnitopo/planner/local/local_grid.h"
+#include "omnitopo/planner/vehicle_limits.h"
+#include "omnitopo/solvers/trajectory/optimiser.h"
 
 namespace omnitopo::planner {
 

@@ -1,9 +1,9 @@
-#include "planner/local/reference_timing.h"
+#include "omnitopo/planner/local/reference_timing.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::planner {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/frame.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::planner {
 

@@ -9,7 +9,7 @@
 
 #include <rapidcheck.h>
 
-#include "core/descriptor.h"
+#include "omnitopo/core/descriptor.h"
 
 namespace omnitopo::testing {
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/descriptor.h"
+#include "omnitopo/core/descriptor.h"
 
 namespace omnitopo::testing {
 

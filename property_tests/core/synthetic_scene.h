@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/descriptor.h"
+#include "omnitopo/core/descriptor.h"
 
 namespace omnitopo::testing {
 

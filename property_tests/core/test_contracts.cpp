@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/contract.h"
-#include "core/descriptor.h"
-#include "core/result.h"
+#include "omnitopo/core/contract.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/result.h"
 
 using namespace omnitopo;
 

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "core/descriptor.h"
-#include "core/sector_math.h"
+#include "omnitopo/core/descriptor.h"
+#include "omnitopo/core/sector_math.h"
 #include "property_tests/core/generators.h"
 #include "property_tests/core/reference_descriptor.h"
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "core/frontier.h"
+#include "omnitopo/core/frontier.h"
 #include "property_tests/core/generators.h"
 
 using namespace omnitopo;

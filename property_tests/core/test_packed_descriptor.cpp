@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "core/packed_descriptor.h"
-#include "core/topo_graph.h"
+#include "omnitopo/core/packed_descriptor.h"
+#include "omnitopo/core/topo_graph.h"
 #include "property_tests/core/generators.h"
 
 using namespace omnitopo;

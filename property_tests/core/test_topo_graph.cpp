@@ -9,7 +9,7 @@
 #include <rapidcheck/gtest.h>
 #include <rapidcheck/state.h>
 
-#include "core/topo_graph.h"
+#include "omnitopo/core/topo_graph.h"
 #include "property_tests/core/generators.h"
 #include "property_tests/core/synthetic_scene.h"
 

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "core/visibility.h"
+#include "omnitopo/core/visibility.h"
 #include "property_tests/core/generators.h"
 
 using namespace omnitopo;

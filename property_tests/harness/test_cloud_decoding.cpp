@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "harness/cloud_decoding.h"
+#include "omnitopo/harness/cloud_decoding.h"
 
 using namespace omnitopo;
 using namespace omnitopo::harness;

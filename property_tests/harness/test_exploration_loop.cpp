@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/exploration_loop.h"
+#include "omnitopo/harness/exploration_loop.h"
 
 using namespace omnitopo;
 using namespace omnitopo::harness;

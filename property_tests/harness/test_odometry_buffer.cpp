@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "harness/odometry_buffer.h"
+#include "omnitopo/harness/odometry_buffer.h"
 
 using namespace omnitopo;
 using namespace omnitopo::harness;

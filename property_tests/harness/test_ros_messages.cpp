@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "harness/ros/conversions.h"
+#include "omnitopo/harness/ros/conversions.h"
 
 using namespace omnitopo;
 

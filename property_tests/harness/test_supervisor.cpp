@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "harness/supervisor.h"
+#include "omnitopo/harness/supervisor.h"
 
 using namespace omnitopo;
 using namespace omnitopo::harness;

@@ -7,7 +7,7 @@
 
 #include <rapidcheck.h>
 
-#include "core/frame.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::scene {
 

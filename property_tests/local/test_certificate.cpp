@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "planner/local/certificate.h"
+#include "omnitopo/planner/local/certificate.h"
 #include "scenes.h"
 
 using namespace omnitopo;

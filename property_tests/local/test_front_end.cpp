@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "planner/local/front_end.h"
+#include "omnitopo/planner/local/front_end.h"
 #include "scenes.h"
 
 using namespace omnitopo;

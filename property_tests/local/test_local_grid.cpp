@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/local/local_grid.h"
+#include "omnitopo/planner/local/local_grid.h"
 #include "scenes.h"
 
 using namespace omnitopo;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/local/local_planner.h"
+#include "omnitopo/planner/local/local_planner.h"
 #include "scenes.h"
 
 using namespace omnitopo;

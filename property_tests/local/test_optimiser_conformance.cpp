@@ -8,7 +8,7 @@
 #include <limits>
 #include <ranges>
 
-#include "solvers/trajectory/optimiser.h"
+#include "omnitopo/solvers/trajectory/optimiser.h"
 
 using namespace omnitopo;
 using namespace omnitopo::trajopt;

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "planner/trajectory.h"
-#include "solvers/trajectory/bspline.h"
+#include "omnitopo/planner/trajectory.h"
+#include "omnitopo/solvers/trajectory/bspline.h"
 
 using namespace omnitopo;
 using namespace omnitopo::planner;

@@ -7,11 +7,11 @@
 
 #include <rapidcheck.h>
 
-#include "perception/double_sphere_model.h"
-#include "perception/kannala_brandt_model.h"
-#include "perception/mei_model.h"
-#include "perception/ocam_model.h"
-#include "perception/pinhole_model.h"
+#include "omnitopo/perception/double_sphere_model.h"
+#include "omnitopo/perception/kannala_brandt_model.h"
+#include "omnitopo/perception/mei_model.h"
+#include "omnitopo/perception/ocam_model.h"
+#include "omnitopo/perception/pinhole_model.h"
 
 namespace omnitopo::perception::testing {
 

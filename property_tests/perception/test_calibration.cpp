@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "perception/itbt_config.h"
-#include "perception/kalibr_camchain.h"
-#include "perception/ocam_model.h"
+#include "omnitopo/perception/itbt_config.h"
+#include "omnitopo/perception/kalibr_camchain.h"
+#include "omnitopo/perception/ocam_model.h"
 #include "property_tests/perception/data_files.h"
 
 using namespace omnitopo;

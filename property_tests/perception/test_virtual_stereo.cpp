@@ -12,10 +12,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "perception/depth_pipeline.h"
-#include "perception/itbt_config.h"
-#include "perception/kalibr_camchain.h"
-#include "perception/sgbm_matcher.h"
+#include "omnitopo/perception/depth_pipeline.h"
+#include "omnitopo/perception/itbt_config.h"
+#include "omnitopo/perception/kalibr_camchain.h"
+#include "omnitopo/perception/sgbm_matcher.h"
 #include "property_tests/perception/data_files.h"
 #include "property_tests/perception/model_generators.h"
 

@@ -3,7 +3,7 @@
 
 #include <rapidcheck.h>
 
-#include "core/topo_graph.h"
+#include "omnitopo/core/topo_graph.h"
 
 namespace omnitopo::testing {
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planner/explorer.h"
+#include "omnitopo/planner/explorer.h"
 
 using namespace omnitopo;
 using namespace omnitopo::planner;

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "planner/explorer_phases.h"
+#include "omnitopo/planner/explorer_phases.h"
 
 using namespace omnitopo;
 using namespace omnitopo::planner;

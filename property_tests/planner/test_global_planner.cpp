@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/global_planner.h"
+#include "omnitopo/planner/global_planner.h"
 #include "property_tests/planner/random_graph.h"
 
 using namespace omnitopo;

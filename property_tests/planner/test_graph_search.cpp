@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "planner/graph_search.h"
+#include "omnitopo/planner/graph_search.h"
 #include "property_tests/planner/random_graph.h"
 
 using namespace omnitopo;

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "core/segment.h"
-#include "planner/guide_progress.h"
+#include "omnitopo/core/segment.h"
+#include "omnitopo/planner/guide_progress.h"
 
 using namespace omnitopo;
 using namespace omnitopo::planner;

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/explorer.h"
-#include "planner/path_shortcut.h"
+#include "omnitopo/planner/explorer.h"
+#include "omnitopo/planner/path_shortcut.h"
 #include "property_tests/core/synthetic_scene.h"
 
 using namespace omnitopo;

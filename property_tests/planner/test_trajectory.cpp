@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "planner/trajectory.h"
+#include "omnitopo/planner/trajectory.h"
 
 using namespace omnitopo;
 using namespace omnitopo::planner;

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "sim/builtin_worlds.h"
-#include "sim/coverage.h"
-#include "sim/world_source.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/world_source.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -4,10 +4,10 @@
 #include <rapidcheck/gtest.h>
 
 #include "property_tests/sim/test_util.h"
-#include "sim/builtin_worlds.h"
-#include "sim/coverage.h"
-#include "sim/sensor.h"
-#include "sim/vehicle.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/sensor.h"
+#include "omnitopo/sim/vehicle.h"
 
 namespace omnitopo::sim {
 namespace {

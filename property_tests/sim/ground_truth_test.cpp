@@ -9,9 +9,9 @@
 #include <rapidcheck/gtest.h>
 
 #include "property_tests/sim/test_util.h"
-#include "sim/coverage.h"
-#include "sim/ground_truth.h"
-#include "sim/world_yaml.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/ground_truth.h"
+#include "omnitopo/sim/world_yaml.h"
 
 namespace omnitopo::sim {
 namespace {

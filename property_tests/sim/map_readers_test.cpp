@@ -6,8 +6,8 @@
 #include <rapidcheck/gtest.h>
 
 #include "property_tests/sim/test_util.h"
-#include "sim/pcd.h"
-#include "sim/stl.h"
+#include "omnitopo/sim/pcd.h"
+#include "omnitopo/sim/stl.h"
 
 namespace omnitopo::sim {
 namespace {

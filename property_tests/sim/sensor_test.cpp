@@ -7,7 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "property_tests/sim/test_util.h"
-#include "sim/sensor.h"
+#include "omnitopo/sim/sensor.h"
 
 namespace omnitopo::sim {
 namespace {

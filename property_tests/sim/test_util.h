@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "sim/world.h"
+#include "omnitopo/sim/world.h"
 
 namespace omnitopo::sim::test {
 

@@ -4,7 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "property_tests/sim/test_util.h"
-#include "sim/vehicle.h"
+#include "omnitopo/sim/vehicle.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "sim/coverage.h"
-#include "sim/world_generator.h"
-#include "sim/world_source.h"
+#include "omnitopo/sim/coverage.h"
+#include "omnitopo/sim/world_generator.h"
+#include "omnitopo/sim/world_source.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "property_tests/sim/test_util.h"
-#include "sim/world_yaml.h"
+#include "omnitopo/sim/world_yaml.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -7,7 +7,7 @@
 #include <numeric>
 #include <vector>
 
-#include "solvers/atsp/solve.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::atsp::test {
 

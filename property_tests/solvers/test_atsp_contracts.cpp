@@ -1,7 +1,7 @@
 // Matrix validation (ATSP-1) and the contracts themselves (death tests under the abort policy).
 #include <gtest/gtest.h>
 
-#include "solvers/atsp/solve.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::atsp {
 namespace {

@@ -7,9 +7,9 @@
 #include <cstdlib>
 
 #include "atsp_test_support.h"
-#include "solvers/atsp/assignment.h"
-#include "solvers/atsp/initial_tour.h"
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/assignment.h"
+#include "omnitopo/solvers/atsp/initial_tour.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
 namespace {

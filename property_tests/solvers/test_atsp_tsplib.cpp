@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "app/tsplib/tsplib.h"
-#include "solvers/atsp/solve.h"
+#include "omnitopo/app/tsplib/tsplib.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::atsp {
 namespace {

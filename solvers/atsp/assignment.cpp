@@ -1,4 +1,4 @@
-#include "solvers/atsp/assignment.h"
+#include "omnitopo/solvers/atsp/assignment.h"
 
 #include <limits>
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp::detail {
 

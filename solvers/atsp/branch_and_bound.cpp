@@ -1,11 +1,11 @@
-#include "solvers/atsp/branch_and_bound.h"
+#include "omnitopo/solvers/atsp/branch_and_bound.h"
 
 #include <algorithm>
 #include <limits>
 
-#include "solvers/atsp/assignment.h"
-#include "solvers/atsp/local_search.h"
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/assignment.h"
+#include "omnitopo/solvers/atsp/local_search.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
 

@@ -3,7 +3,7 @@
 // Dell'Amico and Toth): each node's assignment is re-solved from its parent's with one O(n^2)
 // augmentation; the incumbent starts from the local search.
 
-#include "solvers/atsp/problem.h"
+#include "omnitopo/solvers/atsp/problem.h"
 
 namespace omnitopo::atsp {
 

@@ -1,4 +1,4 @@
-#include "solvers/atsp/cost_matrix.h"
+#include "omnitopo/solvers/atsp/cost_matrix.h"
 
 #include <string>
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/result.h"
+#include "omnitopo/core/result.h"
 
 namespace omnitopo::atsp {
 

@@ -1,4 +1,4 @@
-#include "solvers/atsp/held_karp.h"
+#include "omnitopo/solvers/atsp/held_karp.h"
 
 #include <algorithm>
 #include <bit>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
 

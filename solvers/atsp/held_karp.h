@@ -3,7 +3,7 @@
 
 #include <cstddef>
 
-#include "solvers/atsp/problem.h"
+#include "omnitopo/solvers/atsp/problem.h"
 
 namespace omnitopo::atsp {
 

@@ -1,4 +1,4 @@
-#include "solvers/atsp/initial_tour.h"
+#include "omnitopo/solvers/atsp/initial_tour.h"
 
 #include <algorithm>
 #include <cstddef>

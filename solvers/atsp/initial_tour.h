@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "solvers/atsp/rng.h"
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/rng.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp::detail {
 

@@ -1,13 +1,13 @@
-#include "solvers/atsp/local_search.h"
+#include "omnitopo/solvers/atsp/local_search.h"
 
 #include <algorithm>
 #include <limits>
 #include <numeric>
 
-#include "solvers/atsp/assignment.h"
-#include "solvers/atsp/initial_tour.h"
-#include "solvers/atsp/rng.h"
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/assignment.h"
+#include "omnitopo/solvers/atsp/initial_tour.h"
+#include "omnitopo/solvers/atsp/rng.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
 

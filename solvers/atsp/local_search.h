@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solvers/atsp/problem.h"
+#include "omnitopo/solvers/atsp/problem.h"
 
 namespace omnitopo::atsp {
 

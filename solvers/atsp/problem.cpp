@@ -2,8 +2,8 @@
 #include <cmath>
 #include <string>
 
-#include "solvers/atsp/problem.h"
-#include "solvers/atsp/work_matrix.h"
+#include "omnitopo/solvers/atsp/problem.h"
+#include "omnitopo/solvers/atsp/work_matrix.h"
 
 namespace omnitopo::atsp {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
-#include "solvers/atsp/cost_matrix.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/solvers/atsp/cost_matrix.h"
 
 namespace omnitopo::atsp {
 

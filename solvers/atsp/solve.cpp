@@ -1,4 +1,4 @@
-#include "solvers/atsp/solve.h"
+#include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::atsp {
 

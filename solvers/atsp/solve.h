@@ -5,10 +5,10 @@
 #include <string_view>
 #include <vector>
 
-#include "solvers/atsp/branch_and_bound.h"
-#include "solvers/atsp/held_karp.h"
-#include "solvers/atsp/local_search.h"
-#include "solvers/atsp/problem.h"
+#include "omnitopo/solvers/atsp/branch_and_bound.h"
+#include "omnitopo/solvers/atsp/held_karp.h"
+#include "omnitopo/solvers/atsp/local_search.h"
+#include "omnitopo/solvers/atsp/problem.h"
 
 namespace omnitopo::atsp {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "solvers/atsp/problem.h"
+#include "omnitopo/solvers/atsp/problem.h"
 
 namespace omnitopo::atsp::detail {
 

@@ -1,4 +1,4 @@
-#include "solvers/ompl_front/rrt_connect.h"
+#include "omnitopo/solvers/ompl_front/rrt_connect.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
-#include "solvers/trajectory/bspline.h"
+#include "omnitopo/solvers/trajectory/bspline.h"
 
-#include "core/contract.h"
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::trajopt {
 

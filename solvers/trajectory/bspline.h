@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "core/frame.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::trajopt {
 

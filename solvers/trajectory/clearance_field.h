@@ -2,7 +2,7 @@
 // What the trajectory optimisers ask of a map: the clearance at a position and its gradient (OMPL style: one
 // pure virtual, the map stays on the caller's side).
 
-#include "core/frame.h"
+#include "omnitopo/core/frame.h"
 
 namespace omnitopo::trajopt {
 

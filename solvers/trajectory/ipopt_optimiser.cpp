@@ -1,4 +1,4 @@
-#include "solvers/trajectory/ipopt_optimiser.h"
+#include "omnitopo/solvers/trajectory/ipopt_optimiser.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>

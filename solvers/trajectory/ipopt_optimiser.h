@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "solvers/trajectory/optimiser.h"
+#include "omnitopo/solvers/trajectory/optimiser.h"
 
 namespace omnitopo::trajopt {
 

@@ -1,4 +1,4 @@
-#include "solvers/trajectory/nlopt_optimiser.h"
+#include "omnitopo/solvers/trajectory/nlopt_optimiser.h"
 
 #include <nlopt.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // NLopt backend: L-BFGS on SplineCost::penalised (constraints as quadratic penalties).
 
-#include "solvers/trajectory/optimiser.h"
+#include "omnitopo/solvers/trajectory/optimiser.h"
 
 namespace omnitopo::trajopt {
 

@@ -1,9 +1,9 @@
-#include "solvers/trajectory/optimiser.h"
+#include "omnitopo/solvers/trajectory/optimiser.h"
 
 #include <cmath>
 
-#include "solvers/trajectory/ipopt_optimiser.h"
-#include "solvers/trajectory/nlopt_optimiser.h"
+#include "omnitopo/solvers/trajectory/ipopt_optimiser.h"
+#include "omnitopo/solvers/trajectory/nlopt_optimiser.h"
 
 namespace omnitopo::trajopt {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
-#include "solvers/trajectory/spline_problem.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/solvers/trajectory/spline_problem.h"
 
 namespace omnitopo::trajopt {
 

@@ -1,4 +1,4 @@
-#include "solvers/trajectory/spline_problem.h"
+#include "omnitopo/solvers/trajectory/spline_problem.h"
 
 #include <algorithm>
 #include <cmath>

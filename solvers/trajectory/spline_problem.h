@@ -10,9 +10,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/result.h"
-#include "solvers/trajectory/bspline.h"
-#include "solvers/trajectory/clearance_field.h"
+#include "omnitopo/core/result.h"
+#include "omnitopo/solvers/trajectory/bspline.h"
+#include "omnitopo/solvers/trajectory/clearance_field.h"
 
 namespace omnitopo::trajopt {
 

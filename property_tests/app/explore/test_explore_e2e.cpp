@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "app/explore/run_report.h"
-#include "app/explore/simulation.h"
-#include "sim/builtin_worlds.h"
-#include "sim/world_yaml.h"
+#include "omnitopo/app/explore/run_report.h"
+#include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/world_yaml.h"
 
 using namespace omnitopo;
 

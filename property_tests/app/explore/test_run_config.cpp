@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "app/explore/run_config.h"
+#include "omnitopo/app/explore/run_config.h"
 
 using namespace omnitopo;
 

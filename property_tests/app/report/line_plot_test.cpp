@@ -1,5 +1,5 @@
 // Tests of app/report/line_plot.h: PNGs of the asked size with the series' colours; bad input names the field.
-#include "app/report/line_plot.h"
+#include "omnitopo/app/report/line_plot.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "app/report/line_plot.h"
-#include "app/report/top_down_map.h"
+#include "omnitopo/app/report/line_plot.h"
+#include "omnitopo/app/report/top_down_map.h"
 
 namespace {
 

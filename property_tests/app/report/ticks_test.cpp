@@ -1,5 +1,5 @@
 // Tests of app/report/ticks.h: 1-2-5 steps, ticks inside the range, labels without noise.
-#include "app/report/ticks.h"
+#include "omnitopo/app/report/ticks.h"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

@@ -1,6 +1,6 @@
 // Tests of app/report/top_down_map.h: square pixels and y up, cells and nodes drawn where the transform says,
 // the image fits the size limit, and bad input names the field.
-#include "app/report/top_down_map.h"
+#include "omnitopo/app/report/top_down_map.h"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "app/report/colour.h"
+#include "omnitopo/app/report/colour.h"
 #include "property_tests/app/report/png_probe.h"
 
 namespace omnitopo::report {

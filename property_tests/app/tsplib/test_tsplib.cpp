@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "app/tsplib/tsplib.h"
+#include "omnitopo/app/tsplib/tsplib.h"
 
 namespace omnitopo::tsplib {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <chrono>
 
-#include "app/explore/run_config.h"
-#include "app/explore/simulation.h"
-#include "baselines/dense/dense_explorer.h"
-#include "sim/builtin_worlds.h"
+#include "omnitopo/app/explore/run_config.h"
+#include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/baselines/dense/dense_explorer.h"
+#include "omnitopo/sim/builtin_worlds.h"
 
 namespace omnitopo::dense {
 namespace {

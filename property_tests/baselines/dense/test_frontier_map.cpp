@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "baselines/dense/frontier_map.h"
-#include "baselines/dense/occupancy_grid.h"
+#include "omnitopo/baselines/dense/frontier_map.h"
+#include "omnitopo/baselines/dense/occupancy_grid.h"
 
 namespace omnitopo::dense {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "baselines/dense/occupancy_grid.h"
+#include "omnitopo/baselines/dense/occupancy_grid.h"
 
 namespace omnitopo::dense {
 namespace {
