@@ -97,6 +97,11 @@ endforeach()
 if(OMNITOPO_TESTS AND NOT OMNITOPO_FUZZ)
   enable_testing()
   add_subdirectory(property_tests)
+  # The consumer example is also built here, as one of ours, so an API change that breaks it fails the tests;
+  # ci/package.sh builds it as a separate project against the installed package.
+  add_executable(example_consumer examples/consumer/main.cpp)
+  target_link_libraries(example_consumer PRIVATE omnitopo::planner)
+  add_test(NAME examples.consumer COMMAND example_consumer)
 endif()
 if(OMNITOPO_BENCH AND NOT OMNITOPO_FUZZ)
   add_subdirectory(bench)
