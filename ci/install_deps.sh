@@ -23,6 +23,8 @@ PACKAGES=(
   libstd-srvs-dev libtf2-msgs-dev ros-std-msgs ros-geometry-msgs python3-genmsg python3-gencpp ros-core
   # fuzzing (libFuzzer, ASan, UBSan) and the format and lint checks
   clang libclang-rt-14-dev clang-format clang-tidy
+  # API documentation of the public headers
+  doxygen
 )
 
 missing=()
