@@ -14,24 +14,34 @@ namespace omnitopo::sim {
 /// a random spanning tree (so every corridor connects to the start) plus some loops, each edge with a bend,
 /// and dead-end stubs. Floor and ceiling are the bounds' z faces.
 struct TunnelConfig {
+  ///@{
   double size_x = 120.0, size_y = 53.0, size_z = 3.0;  ///< bounds [0, size], metres
-  int junctions_x = 6, junctions_y = 3;                ///< lattice of junctions
-  double width_min = 2.0, width_max = 5.0;             ///< corridor width range, metres
-  double loop_probability = 0.2;                       ///< chance a lattice edge outside the tree is added
-  int dead_ends = 6;                                   ///< number of dead-end stubs
-  double start_z = 1.5;                                ///< start height, metres
+  ///@}
+  ///@{
+  int junctions_x = 6, junctions_y = 3;  ///< lattice of junctions (1 to 100 per axis, spacing > width_max + 1 m)
+  ///@}
+  ///@{
+  double width_min = 2.0, width_max = 5.0;  ///< corridor width range (drawn uniformly per corridor), metres
+  ///@}
+  double loop_probability = 0.2;  ///< chance a lattice edge outside the tree is added
+  int dead_ends = 6;              ///< number of dead-end stubs
+  double start_z = 1.5;           ///< start height, metres
   /// Names the bad field.
   Status validate() const;
 };
 
 /// Vertical trunks at a given density with a minimum gap, and a clearing around the start at the centre.
 struct ForestConfig {
+  ///@{
   double size_x = 50.0, size_y = 50.0, size_z = 2.0;  ///< bounds [0, size], metres
-  double density_per_m2 = 0.04;                       ///< trunks per square metre (0.04: 100 trunks on 50 x 50 m)
-  double radius_min = 0.15, radius_max = 0.35;        ///< trunk radius range, metres
-  double min_gap = 1.0;                               ///< metres between trunk surfaces (the vehicle always passes)
-  double clearing_radius = 3.0;                       ///< metres around the start without trunks
-  double start_z = 1.0;                               ///< start height, metres
+  ///@}
+  double density_per_m2 = 0.04;  ///< trunks per square metre (0.04: 100 trunks on 50 x 50 m)
+  ///@{
+  double radius_min = 0.15, radius_max = 0.35;  ///< trunk radius range (drawn uniformly per trunk), metres
+  ///@}
+  double min_gap = 1.0;          ///< metres between trunk surfaces (the vehicle always passes)
+  double clearing_radius = 3.0;  ///< metres around the start without trunks
+  double start_z = 1.0;          ///< start height, metres
   /// Names the bad field.
   Status validate() const;
 };

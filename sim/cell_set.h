@@ -13,7 +13,9 @@ class CellSet {
   CellSet() = default;
   /// An empty set over n cells.
   explicit CellSet(std::size_t n) : bits_((n + 63) / 64, 0), size_(n) {}
+  /// Number of cells the set ranges over; valid indices are below it.
   std::size_t universe() const noexcept { return size_; }
+  /// Cell i is in the set; precondition: i < universe() (not checked).
   bool test(std::size_t i) const noexcept { return (bits_[i >> 6] >> (i & 63)) & 1u; }
   /// Inserts cell i; true when it was not in the set before.
   bool insert(std::size_t i) noexcept {

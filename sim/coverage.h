@@ -30,6 +30,7 @@ Result<ReachableSet> computeReachable(const GroundTruth& gt, const Vec3& start, 
 /// Holds a pointer to the ground truth, which must outlive it.
 class CoverageTracker {
  public:
+  /// Nothing observed yet. Precondition (SIM-6): reachable was computed on gt (same cell count).
   CoverageTracker(const GroundTruth& gt, ReachableSet reachable);
 
   /// Marks free cell i as observed (the sensor's traversal calls this for every free cell a ray crosses).
@@ -46,9 +47,13 @@ class CoverageTracker {
   double exploredVolumeM3() const noexcept;
   /// |reachable| x cell volume, m^3.
   double reachableVolumeM3() const noexcept;
+  /// Number of observed cells, reachable or not.
   std::size_t observedCount() const noexcept { return observed_.count(); }
+  /// |observed ∩ reachable volume|, cells.
   std::size_t observedReachableCount() const noexcept { return observed_reachable_; }
+  /// The reachable volume coverage is measured against.
   const ReachableSet& reachable() const noexcept { return reachable_; }
+  /// Every cell observed so far.
   const CellSet& observed() const noexcept { return observed_; }
   /// Bytes held (capacity): observed and reachable sets.
   std::size_t memoryBytes() const noexcept { return observed_.memoryBytes() + reachable_.memoryBytes(); }

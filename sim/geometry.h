@@ -11,31 +11,31 @@ namespace omnitopo::sim {
 
 /// An axis-aligned box [min, max] (world frame, metres).
 struct Box {
-  Vec3 min = Vec3::Zero();
-  Vec3 max = Vec3::Zero();
+  Vec3 min = Vec3::Zero();  ///< lowest corner; World::validate() requires min < max on every axis
+  Vec3 max = Vec3::Zero();  ///< highest corner
 };
 
 /// A vertical cylinder: disc of `radius` around `center` (x, y), from z_min to z_max (metres).
 struct Cylinder {
-  Eigen::Vector2d center = Eigen::Vector2d::Zero();
-  double radius = 0.0;
-  double z_min = 0.0;
-  double z_max = 0.0;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< axis position (x, y), metres
+  double radius = 0.0;                               ///< metres
+  double z_min = 0.0;                                ///< bottom face height, metres
+  double z_max = 0.0;                                ///< top face height, metres
 };
 
 /// A vertical slab around the segment a-b (x, y) with rounded ends: the points within half_width of the
 /// segment in x-y, from z_min to z_max. Used for corridors carved into solid rock.
 struct Passage {
-  Eigen::Vector2d a = Eigen::Vector2d::Zero();
-  Eigen::Vector2d b = Eigen::Vector2d::Zero();
-  double half_width = 0.0;
-  double z_min = 0.0;
-  double z_max = 0.0;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< one end of the centre line (x, y), metres
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< the other end (x, y), metres
+  double half_width = 0.0;                      ///< metres from the centre line to the wall
+  double z_min = 0.0;                           ///< floor height, metres
+  double z_max = 0.0;                           ///< ceiling height, metres
 };
 
 /// A triangle of a surface mesh (world frame after the map transform, metres).
 struct Triangle {
-  std::array<Point3f, 3> v{Point3f::Zero(), Point3f::Zero(), Point3f::Zero()};
+  std::array<Point3f, 3> v{Point3f::Zero(), Point3f::Zero(), Point3f::Zero()};  ///< the three vertices
 };
 
 /// Euclidean distance from p to the box (0 inside).

@@ -53,15 +53,18 @@ class GroundTruth {
   static Result<GroundTruth> fromOccupancy(const Vec3& origin, double resolution, const Cell& dims,
                                            const std::vector<bool>& occupied, const Box& bounds);
 
+  /// Cell edge, metres.
   double resolution() const noexcept { return res_; }
   /// World position of the grid's minimum corner, metres.
   const Vec3& origin() const noexcept { return origin_; }
   /// Number of cells along x, y, z.
   const Cell& dims() const noexcept { return dims_; }
+  /// Number of cells, dims().prod(); linear indices run from 0 to cellCount() - 1.
   std::size_t cellCount() const noexcept { return dist_.size(); }
   /// The world's exploration box (coverage counts only cells whose centre is inside it).
   const Box& bounds() const noexcept { return bounds_; }
 
+  /// Cell c lies in the grid (every coordinate in [0, dims)).
   bool inGrid(const Cell& c) const noexcept { return (c.array() >= 0).all() && (c.array() < dims_.array()).all(); }
   /// The cell containing p (may be outside the grid).
   Cell cellOf(const Vec3& p) const noexcept {
@@ -69,13 +72,16 @@ class GroundTruth {
                 static_cast<int>(std::floor((p.y() - origin_.y()) / res_)),
                 static_cast<int>(std::floor((p.z() - origin_.z()) / res_)));
   }
+  /// World position of the centre of cell c, metres (c may be outside the grid).
   Vec3 cellCenter(const Cell& c) const noexcept { return origin_ + (c.cast<double>().array() + 0.5).matrix() * res_; }
+  /// Linear index of cell c (x fastest, then y, then z); precondition: inGrid(c) (not checked).
   std::size_t index(const Cell& c) const noexcept {
     return static_cast<std::size_t>(c.x()) +
            static_cast<std::size_t>(dims_.x()) *
                (static_cast<std::size_t>(c.y()) +
                 static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(c.z()));
   }
+  /// The cell of a linear index, the inverse of index(); precondition: index < cellCount().
   Cell cellAt(std::size_t index) const noexcept {
     const auto nx = static_cast<std::size_t>(dims_.x());
     const auto ny = static_cast<std::size_t>(dims_.y());
@@ -83,6 +89,7 @@ class GroundTruth {
   }
   /// Occupied cell (outside the grid: false, space there is free).
   bool occupied(const Cell& c) const noexcept { return inGrid(c) && dist_[index(c)] == 0; }
+  /// Occupied cell by linear index; precondition: i < cellCount() (not checked).
   bool occupiedIndex(std::size_t i) const noexcept { return dist_[i] == 0; }
   /// The occupied cube containing p, if any.
   bool occupiedAt(const Vec3& p) const noexcept { return occupied(cellOf(p)); }

@@ -45,7 +45,9 @@ class DepthSensor {
  public:
   /// Precondition: cfg.validate() is ok.
   explicit DepthSensor(const SensorConfig& cfg);
+  /// The configuration it was built with.
   const SensorConfig& config() const noexcept { return cfg_; }
+  /// The ray directions, body frame, unit: rayDirections(config()).
   const std::vector<Vec3>& directionsB() const noexcept { return dirs_B_; }
   /// Number of frames captured so far (the index of the next frame).
   std::uint64_t frameIndex() const noexcept { return frame_index_; }

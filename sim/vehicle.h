@@ -37,6 +37,7 @@ class Vehicle {
  public:
   /// Precondition: cfg.validate() is ok.
   Vehicle(const VehicleConfig& cfg, const Vec3& start);
+  /// Where the vehicle is now (world frame, metres): the start, then the end of each move.
   const Vec3& position() const noexcept { return position_; }
   /// Moves toward `to`; on a collision the vehicle stops at the last free sample and the collision is
   /// counted and returned. `pose` for the sensor is position() with the heading given by the caller.
@@ -49,6 +50,7 @@ class Vehicle {
   double pathLength() const noexcept { return path_length_; }
   /// Smallest clearance seen along all moves, metres (GroundTruth::distance).
   double minClearance() const noexcept { return min_clearance_; }
+  /// The configuration it was built with.
   const VehicleConfig& config() const noexcept { return cfg_; }
 
  private:

@@ -38,7 +38,9 @@ double distanceToGeometry(const World& world, const Vec3& p);
 
 /// What the start is too close to: the kind of geometry, its index within that kind, and the distance.
 struct StartConflict {
-  enum class Kind { Rock, Box, Cylinder, Point, Triangle } kind = Kind::Rock;
+  /// Which geometry: the rock of a solid world (no index), or an element of boxes, cylinders, points_W or
+  /// triangles_W.
+  enum class Kind { Rock, Box, Cylinder, Point, Triangle } kind = Kind::Rock;  ///< what the start is too close to
   std::size_t index = 0;  ///< index into boxes, cylinders, points_W or triangles_W
   double distance = 0.0;  ///< metres from the start
   /// "box 3", "map point 17", ...
