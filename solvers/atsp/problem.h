@@ -18,6 +18,7 @@ enum class TourKind { Closed, OpenPath };
 
 /// What is asked: the tour kind and the fixed start node (order[0] of every answer).
 struct Mode {
+  /// Closed tour or open path.
   TourKind kind = TourKind::Closed;
   std::size_t start = 0;  ///< node index; closed tours are rotated to begin here
   /// A closed tour, reported from `start`.
@@ -64,6 +65,7 @@ struct Solution {
   Cost lower_bound = 0;            ///< no order costs less; kUnreachable: no finite order exists
   double time_s = 0.0;             ///< time used by the solver per options.now_s (0 without a clock)
   std::uint64_t nodes = 0;         ///< search nodes (B&B), DP layers (Held-Karp) or kicks (local search)
+  /// Why it stopped; on a limit, order is the best found.
   StopReason stop = StopReason::Completed;
   std::string solver;     ///< which method produced it ("held-karp", "branch-and-bound", ...)
   Guarantees guarantees;  ///< what that method guarantees

@@ -26,8 +26,10 @@ Guarantees dispatcherGuarantees();
 
 /// A solver as data: its name, what it guarantees, and how to call it.
 struct SolverInfo {
-  std::string_view name;
-  Guarantees guarantees;
+  std::string_view name;  ///< "held-karp", "branch-and-bound", "local-search", "exact" or "auto"
+  Guarantees guarantees;  ///< what its answers promise
+  /// The solver; Error when the mode or options are invalid (or, for Held-Karp, the table exceeds the memory
+  /// limit).
   std::function<Result<Solution>(const CostMatrix&, const Mode&, const Options&)> solve;
   std::size_t max_n;  ///< largest n it is meant for with default options (Held-Karp's table)
 };

@@ -12,8 +12,11 @@ namespace omnitopo::trajopt {
 /// Ipopt on the constrained problem.
 class IpoptOptimiser : public TrajectoryOptimiser {
  public:
+  /// Options are not checked here (makeOptimiser checks them); the Ipopt application is created on the
+  /// first optimise(), so construction is cheap and cannot fail.
   explicit IpoptOptimiser(const OptimiserOptions& options) : options_(options) {}
   Result<OptimiserResult> optimise(const SplineProblem& problem) override;
+  /// "ipopt": explicit constraints, deterministic.
   OptimiserSpecs specs() const override { return {"ipopt", true, true}; }
 
  private:

@@ -47,6 +47,7 @@ class TrajectoryOptimiser {
   virtual ~TrajectoryOptimiser() = default;
   /// Optimise from the problem's reference; Error when the problem is invalid or the backend cannot run.
   virtual Result<OptimiserResult> optimise(const SplineProblem& problem) = 0;
+  /// What this backend is and guarantees (the conformance suite reads it).
   virtual OptimiserSpecs specs() const = 0;
 };
 

@@ -26,15 +26,20 @@ struct Weights {
 
 /// One optimisation problem.
 struct SplineProblem {
-  Vec3 p0 = Vec3::Zero(), v0 = Vec3::Zero(), a0 = Vec3::Zero();  ///< start state (world frame)
-  Vec3 p_end = Vec3::Zero();                                     ///< where the curve ends
-  bool end_at_rest = true;                                       ///< false: free end velocity
-  double dt = 0.2;                                               ///< knot interval, seconds
-  std::vector<Vec3> reference;      ///< one per control point (N ≥ 7): the guide, and the initial guess
+  ///@{
+  Vec3 p0 = Vec3::Zero(), v0 = Vec3::Zero(), a0 = Vec3::Zero();  ///< start state (world frame): m, m/s, m/s²
+  ///@}
+  Vec3 p_end = Vec3::Zero();    ///< where the curve ends
+  bool end_at_rest = true;      ///< false: free end velocity
+  double dt = 0.2;              ///< knot interval, seconds
+  std::vector<Vec3> reference;  ///< one per control point (N ≥ 7): the guide, and the initial guess
+  ///@{
   double v_max = 2.0, a_max = 2.0;  ///< limits the control polygon must meet, m/s and m/s²
-  double clearance_safe = 0.4;      ///< metres: below this the soft clearance cost grows
-  double clearance_hard = 0.2;      ///< metres: constraint at the samples
-  int samples_per_span = 3;         ///< clearance samples per span (u = j / samples_per_span)
+  ///@}
+  double clearance_safe = 0.4;  ///< metres: below this the soft clearance cost grows
+  double clearance_hard = 0.2;  ///< metres: constraint at the samples
+  int samples_per_span = 3;     ///< clearance samples per span (u = j / samples_per_span)
+  /// Weights of the cost terms, all ≥ 0.
   Weights weights;
   const ClearanceField* field = nullptr;  ///< not owned; must outlive the solve
   /// Names the bad field.
@@ -46,7 +51,9 @@ class SplineCost {
  public:
   /// Precondition: problem.validate() is ok; the problem must outlive this object.
   explicit SplineCost(const SplineProblem& problem);
+  /// Length of x: 3 per free control point (the first three points and the fixed or eliminated end points are not).
   std::size_t variables() const { return 3 * free_.size(); }
+  /// Number of constraint values: speed, acceleration and clearance rows that depend on some variable.
   std::size_t constraints() const { return cons_.size(); }
   /// The variables of the reference control points (the initial guess).
   std::vector<double> initial() const;
