@@ -22,8 +22,9 @@ using ProjectionJacobian = Eigen::Matrix<double, 2, 3>;
 
 /// Image size in pixels.
 struct ImageSize {
-  int width = 0;
-  int height = 0;
+  int width = 0;   ///< columns, pixels
+  int height = 0;  ///< rows, pixels
+  /// Same width and height.
   friend bool operator==(const ImageSize&, const ImageSize&) = default;
 };
 

@@ -4,6 +4,7 @@
 
 namespace omnitopo::perception {
 
+/// A monotonic time source for stage timings; perception/ never reads a clock of its own.
 class Clock {
  public:
   virtual ~Clock() = default;

@@ -27,17 +27,21 @@ struct ImageQualityConfig {
   double dark_fraction = 0.98;      ///< an image with more dark pixels than this is too dark
   int saturated_level = 250;        ///< grey level from which a pixel is saturated
   double saturated_fraction = 0.9;  ///< an image with more saturated pixels than this is saturated
+  /// dark_level 0 to 255, saturated_level 1 to 255, fractions in (0, 1]; the error names the field.
   Status validate() const;
 };
 
+/// How the pipeline is built and run.
 struct DepthPipelineConfig {
-  VirtualViewConfig view;
-  ConfidenceConfig confidence;
-  ImageQualityConfig quality;
+  VirtualViewConfig view;       ///< size and field of view of every virtual view
+  ConfidenceConfig confidence;  ///< which matched pixels become points
+  ImageQualityConfig quality;   ///< when an image is unusable
   /// Camera index pairs to match; empty: ringPairs(rig).
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   /// Stretch each view to the same mean and spread before matching (cameras differ in exposure).
   bool normalize_exposure = true;
+  /// Checks view, confidence and quality; the error names the field ("view.width", ...). The pairs are
+  /// checked by DepthPipeline::build.
   Status validate() const;
 };
 
@@ -46,31 +50,38 @@ enum class ImageState : std::uint8_t { Ok, Missing, WrongSize, WrongFormat, TooD
 /// "ok", "missing", ...
 const char* imageStateName(ImageState s);
 
+/// What became of one camera's image in a frame.
 struct CameraReport {
-  ImageState state = ImageState::Ok;
-  std::string message;  ///< empty when ok; otherwise what was wrong, for people
+  ImageState state = ImageState::Ok;  ///< Ok, or why the image was not used
+  std::string message;                ///< empty when ok; otherwise what was wrong, for people
 };
 
+/// What one pair did in a frame.
 struct PairReport {
-  std::size_t left = 0, right = 0;
-  bool ran = false;    ///< false: a camera of the pair was unusable
-  PixelCounts counts;  ///< zero when it did not run
-  std::size_t points = 0;
+  ///@{
+  std::size_t left = 0, right = 0;  ///< camera indices of the pair (VirtualPair::left, right)
+  ///@}
+  bool ran = false;        ///< false: a camera of the pair was unusable
+  PixelCounts counts;      ///< zero when it did not run
+  std::size_t points = 0;  ///< points it added to the fused cloud
 };
 
 /// Body azimuth interval (degrees, counter-clockwise about the rig's up axis from the body x axis projected on
 /// the horizontal plane): from_deg in [-180, 180), from_deg < to_deg <= from_deg + 360 (to_deg may pass 180).
 struct AzimuthInterval {
-  double from_deg = 0.0, to_deg = 0.0;
+  ///@{
+  double from_deg = 0.0, to_deg = 0.0;  ///< the interval [from_deg, to_deg], degrees
+  ///@}
 };
 
 /// Seconds per stage; all zero when no clock was given.
 struct StageTimes {
   double prepare_s = 0.0;  ///< checks, grey conversion, pyramids
-  double remap_s = 0.0;
-  double match_s = 0.0;
-  double filter_s = 0.0;  ///< texture, confidence filter, triangulation
-  double fuse_s = 0.0;
+  double remap_s = 0.0;    ///< sampling the views from the fisheye images, exposure normalisation
+  double match_s = 0.0;    ///< the matcher (twice per pair with two_way_check)
+  double filter_s = 0.0;   ///< texture, confidence filter, triangulation
+  double fuse_s = 0.0;     ///< joining the pairs' clouds, blind sectors
+  /// Sum of the stages, seconds.
   double total() const { return prepare_s + remap_s + match_s + filter_s + fuse_s; }
 };
 
@@ -82,23 +93,28 @@ struct DepthFrame {
   std::vector<PairReport> pairs;        ///< per pair
   std::vector<AzimuthInterval> blind;   ///< azimuths no running pair sees (1 degree resolution)
   std::vector<cv::Mat> ranges;          ///< per pair: range image of the left view (empty when not run)
-  StageTimes times;
+  StageTimes times;                     ///< seconds per stage (zero without a clock)
   /// A camera was unusable.
   bool degraded() const;
 };
 
+/// The depth pipeline of one rig: built once (views and remap tables), then process() per frame.
 class DepthPipeline {
  public:
   /// Builds every pair's views and tables. Error: the config is invalid, the rig is not (checkRig), or a pair
   /// cannot be built (the error names the pair).
   static Result<DepthPipeline> build(const Rig& rig, const DepthPipelineConfig& cfg);
 
+  /// The rig it was built for.
   const Rig& rig() const noexcept { return rig_; }
+  /// The configuration it was built with (pairs as given: empty when ringPairs chose them).
   const DepthPipelineConfig& config() const noexcept { return cfg_; }
+  /// The virtual pairs, in the order of DepthFrame::pairs and DepthFrame::ranges.
   const std::vector<VirtualPair>& pairs() const noexcept { return pairs_; }
   /// Disparities a matcher must search (a multiple of 16) to reach min_range at the widest baseline.
   int requiredDisparities() const;
-  /// Each pair's azimuth interval (its views' centre azimuth +- hfov / 2), degrees, in the order of pairs().
+  /// Each pair's azimuth interval (its views' centre azimuth +- hfov / 2), degrees, in the order of pairs();
+  /// not wrapped, so from_deg may be below -180.
   std::vector<AzimuthInterval> pairSectors() const;
 
   /// One frame: images[i] is camera i's image (CV_8U grey or CV_8UC3 BGR; an empty Mat when it dropped out).

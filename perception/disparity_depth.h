@@ -36,7 +36,9 @@ struct PixelCounts {
   std::size_t low_texture = 0;   ///< too little texture to trust
   std::size_t out_of_range = 0;  ///< range outside [min_range, max_range]
   std::size_t kept = 0;          ///< became a point
+  /// Every sampled pixel: the sum of the six counts.
   std::size_t total() const { return outside_view + no_match + left_right + low_texture + out_of_range + kept; }
+  /// Adds o's counts field by field (to sum pairs or frames).
   PixelCounts& operator+=(const PixelCounts& o);
 };
 
@@ -44,7 +46,7 @@ struct PixelCounts {
 struct PairDepth {
   std::vector<Point3f> points_B;  ///< body frame, metres
   cv::Mat range;                  ///< CV_32F, metres from the left centre per view pixel; 0 where filtered out
-  PixelCounts counts;
+  PixelCounts counts;             ///< where every sampled pixel of the left view went
 };
 
 /// Mean absolute horizontal gradient of a CV_8U view over block x block windows (CV_32F).

@@ -21,7 +21,7 @@ enum class KalibrExtrinsics {
 
 /// How a camchain is read.
 struct KalibrReadOptions {
-  KalibrExtrinsics extrinsics = KalibrExtrinsics::Auto;
+  KalibrExtrinsics extrinsics = KalibrExtrinsics::Auto;  ///< which extrinsics pose the cameras
   /// Caps every camera's full field of view, degrees (Kalibr stores none; OmniNxt's depth settings use 190).
   /// Kannala-Brandt cameras use 180 without it.
   std::optional<double> max_fov_deg;

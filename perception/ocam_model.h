@@ -13,15 +13,18 @@ namespace omnitopo::perception {
 
 /// OCam parameters as the calibration states them.
 struct OCamParams {
-  std::vector<double> poly;          ///< a0, a1, ...: the ray of radius rho is (rho, -(a0 + a1 rho + ...)), a0 < 0
-  std::vector<double> inv_poly;      ///< b0, b1, ...: rho of the elevation angle (angle from the axis - pi/2)
-  double center_row = 0.0;           ///< image of the optical axis, row (pixels)
-  double center_col = 0.0;           ///< image of the optical axis, column (pixels)
+  std::vector<double> poly;      ///< a0, a1, ...: the ray of radius rho is (rho, -(a0 + a1 rho + ...)), a0 < 0
+  std::vector<double> inv_poly;  ///< b0, b1, ...: rho of the elevation angle (angle from the axis - pi/2)
+  double center_row = 0.0;       ///< image of the optical axis, row (pixels)
+  double center_col = 0.0;       ///< image of the optical axis, column (pixels)
+  ///@{
   double c = 1.0, d = 0.0, e = 0.0;  ///< affine [row; col] = [c d; e 1] [x; y] + centre
-  ImageSize size;
+  ///@}
+  ImageSize size;              ///< calibrated image size
   double max_fov_deg = 180.0;  ///< full field of view, degrees (up to 360)
 };
 
+/// Scaramuzza's omnidirectional model; made only by make(), which checks the parameters.
 class OCamModel final : public CameraModel {
  public:
   /// Checks the parameters (the error's `where` names the field): a0 < 0, the polynomials finite, the affine
@@ -30,6 +33,7 @@ class OCamModel final : public CameraModel {
   std::string_view kind() const override { return "ocam"; }
   ImageSize imageSize() const override { return p_.size; }
   double maxAngle() const override { return max_angle_; }
+  /// The parameters it was made from.
   const OCamParams& params() const noexcept { return p_; }
   /// The largest rho (pixels, before the affine map) unproject accepts: the image radius of maxAngle().
   double maxRho() const noexcept { return max_rho_; }

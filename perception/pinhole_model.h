@@ -8,12 +8,16 @@
 
 namespace omnitopo::perception {
 
+/// Pinhole parameters (Kalibr's pinhole intrinsics) and radial-tangential distortion (zero: none).
 struct PinholeParams {
-  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;
-  RadTan distortion;
-  ImageSize size;
+  ///@{
+  double fx = 0.0, fy = 0.0, cx = 0.0, cy = 0.0;  ///< focal lengths, principal point (Kalibr's fu, fv, pu, pv), pixels
+  ///@}
+  RadTan distortion;  ///< applied on the plane z = 1, before the focal lengths
+  ImageSize size;     ///< calibrated image size
 };
 
+/// The pinhole model; made only by make(), which checks the parameters.
 class PinholeModel final : public CameraModel {
  public:
   /// Checks the parameters; the field of view is where the distortion is one to one, below 90 degrees from
@@ -22,6 +26,7 @@ class PinholeModel final : public CameraModel {
   std::string_view kind() const override { return "pinhole"; }
   ImageSize imageSize() const override { return p_.size; }
   double maxAngle() const override { return max_angle_; }
+  /// The parameters it was made from.
   const PinholeParams& params() const noexcept { return p_; }
 
  protected:

@@ -9,7 +9,10 @@ namespace omnitopo::perception {
 
 /// Two radial (k1, k2) and two tangential (p1, p2) coefficients; all zero is no distortion.
 struct RadTan {
-  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0;
+  ///@{
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0;  ///< Kalibr's distortion_coeffs order, dimensionless
+  ///@}
+  /// All four coefficients are finite (the models refuse others).
   bool finite() const;
   /// The distorted point of m; J (when not null) is d(distorted) / dm.
   Eigen::Vector2d distort(const Eigen::Vector2d& m, Eigen::Matrix2d* J = nullptr) const;

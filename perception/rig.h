@@ -21,8 +21,8 @@ struct Camera {
 /// The cameras of a rig, posed in one body frame (the calibration's reference: an IMU, the first camera, or
 /// a rig frame turned z up).
 struct Rig {
-  std::vector<Camera> cameras;
-  std::string body_frame;  ///< what the body frame is, for people ("imu", "cam0", ...)
+  std::vector<Camera> cameras;  ///< a camera's index here is its id in pairs and DepthFrame::camera_id
+  std::string body_frame;       ///< what the body frame is, for people ("imu", "cam0", ...)
 };
 
 /// A rig is usable: at least one camera, every model set, every pose finite and rigid (rotation orthonormal

@@ -16,16 +16,18 @@ struct SgbmConfig {
   int disp12_max_diff = 1;    ///< left-right check inside SGBM, pixels; negative turns it off
   int speckle_window = 50;    ///< speckle filter: largest region counted as noise, pixels (0: off)
   int speckle_range = 2;      ///< disparity variation within a region, pixels
-  int pre_filter_cap = 31;
-  bool three_way = true;  ///< MODE_SGBM_3WAY (fast) instead of MODE_SGBM
+  int pre_filter_cap = 31;    ///< clip of the prefiltered x-derivative (OpenCV's preFilterCap), 1 to 63
+  bool three_way = true;      ///< MODE_SGBM_3WAY (fast) instead of MODE_SGBM
   /// Names the bad field.
   Status validate() const;
 };
 
+/// OpenCV's StereoSGBM with minimum disparity 0; keeps its output buffer between calls.
 class SgbmMatcher final : public StereoMatcher {
  public:
   /// Precondition: cfg.validate() is ok.
   explicit SgbmMatcher(const SgbmConfig& cfg);
+  /// "opencv-sgbm-3way" or "opencv-sgbm"; checks_left_right when disp12_max_diff >= 0.
   MatcherInfo info() const override;
   cv::Mat match(const cv::Mat& left, const cv::Mat& right) override;
 

@@ -15,9 +15,11 @@ struct MatcherInfo {
   bool checks_left_right = false;  ///< its output already drops pixels that fail a left-right check
 };
 
+/// A stereo matcher for rectified pairs; match() is not const so a matcher may keep buffers or a model.
 class StereoMatcher {
  public:
   virtual ~StereoMatcher() = default;
+  /// What it is: name, disparity range, whether it checks left-right itself.
   virtual MatcherInfo info() const = 0;
   /// Disparity of every left pixel (CV_32F, pixels, d >= 0; negative where there is no match) for rectified
   /// views of the same size and type CV_8U. The right view's pixel of left pixel (u, v) is (u - d, v).

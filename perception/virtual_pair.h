@@ -27,16 +27,28 @@ struct VirtualViewConfig {
 
 /// One rectified pair: the geometry, and per view the table of source pixels.
 struct VirtualPair {
+  ///@{
   std::size_t left = 0, right = 0;  ///< camera indices in the rig; right sits at +x of left in the view frame
+  ///@}
   Eigen::Matrix3d R_B_V = Eigen::Matrix3d::Identity();  ///< rotation of both views' frame in the body frame
   Vec3 c_left_B = Vec3::Zero();                         ///< left view's centre (the left camera's), body frame
   Vec3 c_right_B = Vec3::Zero();                        ///< right view's centre
   double baseline = 0.0;                                ///< |c_right - c_left|, metres
-  double f = 0.0, cx = 0.0, cy = 0.0;                   ///< pinhole of both views, pixels
-  int width = 0, height = 0;
+  ///@{
+  double f = 0.0, cx = 0.0, cy = 0.0;  ///< pinhole of both views, pixels
+  ///@}
+  ///@{
+  int width = 0, height = 0;  ///< size of both views, pixels
+  ///@}
+  ///@{
   int level_left = 0, level_right = 0;  ///< pyramid level of each fisheye image the tables sample
-  cv::Mat map_left, map_right;          ///< CV_32FC2: source pixel (at that level) per view pixel; -1 where none
-  cv::Mat valid_left, valid_right;      ///< CV_8U: 255 where the view pixel has a source pixel
+  ///@}
+  ///@{
+  cv::Mat map_left, map_right;  ///< CV_32FC2: source pixel (at that level) per view pixel; -1 where none
+  ///@}
+  ///@{
+  cv::Mat valid_left, valid_right;  ///< CV_8U: 255 where the view pixel has a source pixel
+  ///@}
 
   /// Direction of view pixel (u, v) in the view frame (not unit).
   Vec3 rayV(double u, double v) const { return Vec3((u - cx) / f, (v - cy) / f, 1.0); }
