@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "omnitopo/core/frontier.h"
 #include "fuzz/byte_reader.h"
+#include "omnitopo/core/frontier.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace omnitopo;

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "omnitopo/core/topo_graph.h"
 #include "fuzz/byte_reader.h"
+#include "omnitopo/core/topo_graph.h"
 
 namespace {
 using namespace omnitopo;

@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "property_tests/sim/test_util.h"
 #include "omnitopo/sim/builtin_worlds.h"
 #include "omnitopo/sim/coverage.h"
 #include "omnitopo/sim/sensor.h"
 #include "omnitopo/sim/vehicle.h"
+#include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "property_tests/sim/test_util.h"
 #include "omnitopo/sim/coverage.h"
 #include "omnitopo/sim/ground_truth.h"
 #include "omnitopo/sim/world_yaml.h"
+#include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "property_tests/sim/test_util.h"
 #include "omnitopo/sim/pcd.h"
 #include "omnitopo/sim/stl.h"
+#include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "property_tests/sim/test_util.h"
 #include "omnitopo/sim/sensor.h"
+#include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
 namespace {

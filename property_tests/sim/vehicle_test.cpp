@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include "property_tests/sim/test_util.h"
 #include "omnitopo/sim/vehicle.h"
+#include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "property_tests/sim/test_util.h"
 #include "omnitopo/sim/world_yaml.h"
+#include "property_tests/sim/test_util.h"
 
 namespace omnitopo::sim {
 namespace {
