@@ -22,7 +22,7 @@ struct SgbmConfig {
   Status validate() const;
 };
 
-/// OpenCV's StereoSGBM with minimum disparity 0; keeps its output buffer between calls.
+/// OpenCV's StereoSGBM with minimum disparity 0; reuses its raw (CV_16S) disparity buffer between calls.
 class SgbmMatcher final : public StereoMatcher {
  public:
   /// Precondition: cfg.validate() is ok.

@@ -18,7 +18,7 @@ struct TunnelConfig {
   double size_x = 120.0, size_y = 53.0, size_z = 3.0;  ///< bounds [0, size], metres
   ///@}
   ///@{
-  int junctions_x = 6, junctions_y = 3;  ///< lattice of junctions (1 to 100 per axis, spacing > width_max + 1 m)
+  int junctions_x = 6, junctions_y = 3;  ///< lattice of junctions (1 to 100 per axis, spacing >= width_max + 1 m)
   ///@}
   ///@{
   double width_min = 2.0, width_max = 5.0;  ///< corridor width range (drawn uniformly per corridor), metres

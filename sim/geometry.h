@@ -11,7 +11,7 @@ namespace omnitopo::sim {
 
 /// An axis-aligned box [min, max] (world frame, metres).
 struct Box {
-  Vec3 min = Vec3::Zero();  ///< lowest corner; World::validate() requires min < max on every axis
+  Vec3 min = Vec3::Zero();  ///< lowest corner
   Vec3 max = Vec3::Zero();  ///< highest corner
 };
 

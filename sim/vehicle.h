@@ -37,7 +37,7 @@ class Vehicle {
  public:
   /// Precondition: cfg.validate() is ok.
   Vehicle(const VehicleConfig& cfg, const Vec3& start);
-  /// Where the vehicle is now (world frame, metres): the start, then the end of each move.
+  /// Where the vehicle is now (world frame, metres): the start, then where each move ended.
   const Vec3& position() const noexcept { return position_; }
   /// Moves toward `to`; on a collision the vehicle stops at the last free sample and the collision is
   /// counted and returned. `pose` for the sensor is position() with the heading given by the caller.
