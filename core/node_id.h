@@ -18,7 +18,9 @@ struct NodeId {
 
 }  // namespace omnitopo
 
+/// \cond STD_SPECIALISATIONS
 template <>
 struct std::hash<omnitopo::NodeId> {
   std::size_t operator()(const omnitopo::NodeId& id) const noexcept { return std::hash<std::uint32_t>{}(id.value); }
 };
+/// \endcond
