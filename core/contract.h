@@ -16,6 +16,8 @@ enum class ContractKind { Precondition, Postcondition, Invariant };
 /// Thrown by a failed contract under the report policy.
 class ContractViolation : public std::logic_error {
  public:
+  /// kind and clause as the failed macro named them; message is the full text ("omnitopo: precondition DESC-1
+  /// violated: <expression> (file:line)"), what() returns it.
   ContractViolation(ContractKind kind, std::string clause, const std::string& message)
       : std::logic_error(message), kind_(kind), clause_(std::move(clause)) {}
   /// Which contract kind failed.

@@ -46,7 +46,7 @@ struct DescriptorStats {
   std::size_t non_finite = 0;     ///< NaN or Inf coordinates: rejected, never binned
   std::size_t out_of_height = 0;  ///< |p_z| ≥ h/2
   std::size_t out_of_range = 0;   ///< ‖p‖ ≥ d_max
-  std::size_t too_close = 0;      ///< horizontal range ≤ min_range
+  std::size_t too_close = 0;      ///< horizontal range ≤ max(min_range, kMinBearingRange)
   /// Sum of all counts; equals the input size.
   std::size_t total() const { return binned + non_finite + out_of_height + out_of_range + too_close; }
 };
@@ -61,6 +61,7 @@ class Descriptor {
 
   /// Number of sectors n (0 for an empty descriptor).
   int size() const { return static_cast<int>(ranges_.size()); }
+  /// True for the empty descriptor (no sectors).
   bool empty() const { return ranges_.empty(); }
   /// Range of sector j in metres, 0 ≤ j < size().
   float operator[](int j) const;
@@ -77,6 +78,7 @@ class Descriptor {
   /// DESC-3: every entry finite and in (0, d_max].
   bool entriesInRange() const;
 
+  /// Same d_max and the same ranges, bit for bit.
   bool operator==(const Descriptor& other) const = default;
 
  private:
@@ -88,8 +90,8 @@ class Descriptor {
 
 /// A descriptor and the fate of every input point.
 struct DescriptorResult {
-  Descriptor descriptor;
-  DescriptorStats stats;
+  Descriptor descriptor;  ///< n = sectorCount() entries in (0, d_max]
+  DescriptorStats stats;  ///< the fate of every input point; stats.total() is the input size (DESC-5)
 };
 
 /// DESC-1: the sector of bearing atan2(y, x), wrapped to [0, 2π), for n sectors; (x, y) ≠ (0, 0).
@@ -103,12 +105,13 @@ inline Eigen::Vector3d toVirtualFrame(const Eigen::Matrix3d& R_W_B, const Point3
           R_W_B(2, 0) * x + R_W_B(2, 1) * y + R_W_B(2, 2) * z};
 }
 
-/// The descriptor of one frame (paper eq. 1). R_W_B is the body's attitude; points are in the body frame.
-/// Error only for an invalid config or a non-orthonormal R_W_B; bad points are counted in stats.
 /// DESC-3's rule on one sector: its entry from the supportDepth() smallest squared horizontal ranges of its points,
 /// ascending, +inf where the sector has fewer points.
 float supportedRange(std::span<const double> nearest_sq, const DescriptorConfig& cfg);
 
+/// The descriptor of one frame (paper eq. 1). R_W_B is the body's attitude; points are in the body frame.
+/// Error only for an invalid config (the field, DESC-7) or an R_W_B that is not a rotation ("frame.T_W_B",
+/// DESC-6); bad points are counted in stats (DESC-4, DESC-5).
 Result<DescriptorResult> makeDescriptor(const std::vector<Point3f>& points_B, const Eigen::Matrix3d& R_W_B,
                                         const DescriptorConfig& cfg);
 

@@ -19,9 +19,10 @@ enum class IntervalKind {
 
 /// Sectors left..right counter-clockwise, both included; right < left when the interval wraps through 0.
 struct Interval {
-  int left = 0;
-  int right = 0;
-  IntervalKind kind = IntervalKind::Empty;
+  int left = 0;                             ///< first sector, counter-clockwise, in [0, n)
+  int right = 0;                            ///< last sector, in [0, n); left - 1 (mod n) for the full circle
+  IntervalKind kind = IntervalKind::Empty;  ///< why it is traversable
+  /// Same sectors and kind.
   bool operator==(const Interval&) const = default;
 };
 
@@ -40,7 +41,9 @@ struct FrontierConfig {
   double phi_d_deg = 10.0;         ///< φ_d: empty runs must be wider than this, degrees
   double tau_d = 1.0;              ///< τ_d: depth jump between neighbouring sectors, metres
   double max_interval_deg = 60.0;  ///< wider intervals are split into equal sub-intervals, degrees
+  /// FRONT-5; Off by default: the paper's rule drops real branches seen at an angle.
   HeadingRule heading_rule = HeadingRule::Off;
+  /// FRONT-6 (Midpoint) or FRONT-7 (Clearance, the default).
   Placement placement = Placement::Clearance;
   double clearance = 0.4;       ///< Clearance: distance from the candidate to every obstacle arc, metres
   double min_distance = 0.8;    ///< Clearance: candidates nearer than this to the node are dropped, metres
@@ -50,12 +53,15 @@ struct FrontierConfig {
 
   /// The paper read literally: heading filter on, midpoints, no merging.
   static FrontierConfig paperLiteral();
+  /// FRONT-9: φ_d in [0, 360), τ_d > 0, max_interval_deg in (0, 360], clearance, min_distance and
+  /// merge_distance ≥ 0, step in (0, 10], max_shift_deg in [0, 90], all finite; otherwise an Error whose where
+  /// is "frontier.<field>".
   Status validate() const;
 };
 
 /// One candidate frontier: its interval and its position (world frame, at the node's height).
 struct Candidate {
-  Interval interval;
+  Interval interval;         ///< the (split) interval it stands for
   Eigen::Vector2d offset_C;  ///< horizontal offset from the node, C frame (what placement computed)
   Vec3 position_W;           ///< node + offset, at the node's height
 };
@@ -63,6 +69,7 @@ struct Candidate {
 /// Candidates and the count of everything dropped on the way.
 struct CandidateSet {
   std::vector<Interval> intervals;  ///< after splitting, before the heading filter
+  /// The kept candidates, in interval order, pairwise ≥ merge_distance apart (FRONT-8).
   std::vector<Candidate> candidates;
   std::size_t dropped_heading = 0;    ///< intervals containing the previous waypoint's heading
   std::size_t dropped_placement = 0;  ///< no position with clearance and a clear line from the node

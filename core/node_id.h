@@ -10,9 +10,13 @@ namespace omnitopo {
 
 /// Identifier of a graph node; NodeId{} is invalid.
 struct NodeId {
+  /// The value of the invalid id (never handed out).
   static constexpr std::uint32_t kInvalid = std::numeric_limits<std::uint32_t>::max();
+  /// Ids are handed out in increasing order from 0 and never reused (GRAPH-6).
   std::uint32_t value = kInvalid;
+  /// False for NodeId{} (kInvalid).
   constexpr bool valid() const { return value != kInvalid; }
+  /// Ordered by value: ascending ids are creation order.
   constexpr auto operator<=>(const NodeId&) const = default;
 };
 

@@ -26,12 +26,15 @@ class PackedDescriptor {
   Descriptor unpack() const;
   /// Number of sectors n (0 when empty).
   int size() const { return static_cast<int>(size_); }
+  /// True when it holds no sectors.
   bool empty() const { return size_ == 0; }
   /// d_max in metres.
   float dMax() const { return d_max_; }
   /// Bytes held (capacity of the code stream).
   std::size_t bytes() const { return nibbles_.capacity(); }
 
+  /// Same size, d_max and code stream; the coding is canonical, so packs of descriptors with the same size,
+  /// d_max and codes compare equal.
   bool operator==(const PackedDescriptor& other) const = default;
 
  private:

@@ -28,9 +28,12 @@ inline constexpr double kAtanErrorBound = 1e-4;
 /// The fast sector rule for a fixed n: equal to exactSector for every (x, y) ≠ (0, 0).
 class FastSector {
  public:
+  /// The rule for n ≥ 1 sectors; the border margin is kAtanErrorBound expressed in sectors.
   explicit FastSector(int n)
       : n_(n), inv_width_(n / (2.0 * std::numbers::pi)), margin_(kAtanErrorBound * n / (2.0 * std::numbers::pi)) {}
 
+  /// DESC-2: the sector of (x, y) ≠ (0, 0), the same as exactSector(x, y, n); bearings within the margin of a
+  /// border (or a result outside [0, n)) take the exact rule.
   int sector(double x, double y) const {
     const double ax = std::abs(x), ay = std::abs(y);
     double a = ax >= ay ? atanUnit(ay / ax) : std::numbers::pi / 2 - atanUnit(ax / ay);

@@ -22,7 +22,7 @@ class SpatialHash {
   void insert(NodeId id, const Vec3& p);
   /// Removes id that was inserted at p.
   void erase(NodeId id, const Vec3& p);
-  /// Ids whose position is within radius of p (Euclidean, ≤), ascending. positions(id) gives a node's position.
+  /// Ids whose position is within radius of p (Euclidean, ≤), ascending. positionOf(id) gives a node's position.
   template <class PositionOf>
   std::vector<NodeId> within(const Vec3& p, double radius, const PositionOf& positionOf) const;
   /// True when id is stored in the cell of p.
@@ -31,6 +31,7 @@ class SpatialHash {
   std::size_t size() const { return size_; }
   /// Bytes held: buckets, cell records and id vectors (capacities).
   std::size_t bytes() const;
+  /// Same cell size and the same ids in every cell, whatever their order of insertion within a cell.
   bool operator==(const SpatialHash& other) const;
 
  private:

@@ -23,33 +23,47 @@ enum class NodeType { Waypoint, Frontier };
 /// One half of an undirected edge, stored at each end. Its cost is not stored: TopoGraph::edgeCost computes it
 /// from the ends' positions (GRAPH-2), so a visit that moves a node can leave no cost stale.
 struct Edge {
+  /// The node at the other end.
   NodeId to;
   auto operator<=>(const Edge&) const = default;  ///< by `to`: adjacency lists are sorted by it
 };
 
 /// A graph node. A waypoint holds its visit's descriptor packed; frontiers hold none.
 struct Node {
+  /// Its id, the index of its slot in the graph (never reused, GRAPH-6).
   NodeId id;
+  /// FRONTIER until it is visited, then WAYPOINT for good.
   NodeType type = NodeType::Frontier;
+  /// World position, metres, finite (GRAPH-9): a frontier where its candidate was placed; a waypoint where the
+  /// vehicle was when it visited it (the visit moves the node there).
   Vec3 position_W = Vec3::Zero();
   PackedDescriptor descriptor;  ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, DESC-8)
   std::vector<Edge> adjacent;   ///< N_adj, ascending by id; N^f_adj is TopoGraph::frontierNeighbours
   NodeId parent;                ///< the waypoint that created this node; invalid for the start
+  /// Every field equal.
   bool operator==(const Node&) const = default;
 };
 
 /// An axis-aligned box in the world frame, metres.
 struct Box {
+  /// The lower corner; GraphConfig::validate wants it finite and below max on every axis.
   Vec3 min = Vec3::Zero();
+  /// The upper corner.
   Vec3 max = Vec3::Zero();
+  /// True when min ≤ p ≤ max on every axis (the faces belong to the box).
   bool contains(const Vec3& p) const { return (p.array() >= min.array()).all() && (p.array() <= max.array()).all(); }
+  /// Same corners.
   bool operator==(const Box&) const = default;
 };
 
 /// Everything the graph needs to grow; validate() before use.
 struct GraphConfig {
+  /// How every descriptor given to the graph was made: its n and d_max must match (GRAPH-4), h is the height
+  /// band of sight lines, d_max the reach of line-of-sight edges and the spatial index's cell size.
   DescriptorConfig descriptor;
+  /// How a visit's candidates are made (FRONT-1 .. FRONT-8).
   FrontierConfig frontier;
+  /// How sight lines are judged: redundancy filter, line-of-sight edges, node correction (VIS-3, VIS-4).
   VisibilityConfig visibility;
   double min_node_spacing = 1.0;  ///< a candidate nearer than this to any node is dropped, metres
   /// A candidate nearer than this to a FRONTIER is dropped too (metres; below min_node_spacing it changes
@@ -64,16 +78,20 @@ struct GraphConfig {
   /// The paper read literally: minimum depth per sector, window visibility (Δθ = 10°), heading filter,
   /// midpoints, no merging or spacing.
   static GraphConfig paperLiteral();
+  /// The descriptor, frontier and visibility configs, then min_node_spacing, min_frontier_spacing and
+  /// redundancy_range in [0, d_max] ("graph.<field>"), bounds finite with min < max ("graph.bounds"); the first
+  /// bad field is named.
   Status validate() const;
 };
 
 /// What one visit did.
 struct VisitReport {
+  /// The node that became (or was added as) the waypoint.
   NodeId waypoint;
   CandidateSet candidates;           ///< as generated from the descriptor, with their drop counts
   std::size_t dropped_bounds = 0;    ///< outside the exploration box
-  std::size_t dropped_spacing = 0;   ///< within min_node_spacing of a node
-  std::size_t dropped_observed = 0;  ///< already observed by a historical waypoint
+  std::size_t dropped_spacing = 0;   ///< crowded by a node within its spacingOf() (crowdedFrom)
+  std::size_t dropped_observed = 0;  ///< already observed by another waypoint (observedByWaypoints)
   std::vector<NodeId> added;         ///< the new frontier nodes
   std::vector<NodeId> connected;     ///< nodes joined to the waypoint by the connectivity update
   /// Frontiers of other waypoints that the visited frontier's spacing had kept out (GRAPH-13), each joined to the
@@ -106,7 +124,8 @@ class TopoGraph {
   Status removeFrontier(NodeId id);
   /// Node correction's check of target against descriptor D taken at position_W (VIS-4).
   Result<TargetCheck> checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const;
-  /// True when a waypoint other than except sees p within d_max with a clear line (the redundancy filter).
+  /// True when a waypoint other than except within redundancy_range of p (d_max when 0) sees p with a Clear
+  /// sight line (the redundancy filter, GRAPH-11).
   bool observedByWaypoints(const Vec3& p, NodeId except) const;
   /// True when a live node lies within its spacing of p (spacingOf) and waypoint w's own descriptor Dw (its
   /// packed one, unpacked) does not show it behind an obstacle (thin sight line from w BlockedByObstacle): the
@@ -137,14 +156,21 @@ class TopoGraph {
   /// Live nodes within radius of p, ascending (spatial index).
   std::vector<NodeId> nodesWithin(const Vec3& p, double radius) const;
 
+  /// Live nodes: waypointCount() + frontierCount() (GRAPH-8).
   std::size_t nodeCount() const { return waypoints_ + frontiers_; }
+  /// Live WAYPOINT nodes.
   std::size_t waypointCount() const { return waypoints_; }
+  /// Live FRONTIER nodes.
   std::size_t frontierCount() const { return frontiers_; }
+  /// Undirected edges (each stored as two half-edges).
   std::size_t edgeCount() const { return edges_; }
+  /// Nodes removed so far (all of them frontiers).
   std::size_t removedCount() const { return removed_; }
   /// Ids handed out so far (live and removed).
   std::size_t idCount() const { return nodes_.size(); }
+  /// The configuration it was created with.
   const GraphConfig& config() const { return cfg_; }
+  /// The sector borders of its n sectors, for sight-line checks against its descriptors.
   const SectorGeometry& geometry() const { return geometry_; }
   /// Bytes held by the graph (capacities of every container it owns); O(nodes).
   std::size_t bytes() const;
@@ -154,7 +180,7 @@ class TopoGraph {
 
   /// GRAPH-1..GRAPH-8: checks every invariant through contracts; run after each mutation in checked builds.
   void checkInvariants() const;
-  /// Structural equality: the same nodes, edges, counts and index.
+  /// Structural equality: the same nodes, edges, counts and index (neither config() nor revision() is compared).
   bool operator==(const TopoGraph& other) const;
 
  private:

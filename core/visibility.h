@@ -19,6 +19,7 @@ enum class SightRule {
 
 /// Parameters of sight-line checks; validate() before use.
 struct VisibilityConfig {
+  /// Which rule judges a sight line (VIS-3); Corridor by default.
   SightRule rule = SightRule::Corridor;
   double window_deg = 10.0;           ///< Δθ of the Window rule, degrees, in (0, 360)
   double corridor_half_width = 0.25;  ///< w of the Corridor rule, metres (vehicle radius plus margin), ≥ 0
@@ -31,6 +32,8 @@ struct VisibilityConfig {
     t.corridor_half_width = target_check_half_width;
     return t;
   }
+  /// VIS-5: window_deg in (0, 360), both half-widths in [0, 10] metres, all finite; otherwise an Error whose
+  /// where is "visibility.<field>".
   Status validate() const;
 };
 
@@ -47,11 +50,15 @@ class SectorGeometry {
  public:
   /// For n ≥ 1 sectors.
   explicit SectorGeometry(int n);
+  /// Number of sectors n.
   int size() const { return n_; }
+  /// Sector width 2π/n, radians.
   double widthRad() const { return width_; }
-  /// Unit vector of border k (bearing k·2π/n), 0 ≤ k ≤ n (border n = border 0).
+  /// The x component of the unit vector of border k (bearing k·2π/n), 0 ≤ k ≤ n (border n = border 0).
   double cosBorder(int k) const { return cos_[static_cast<std::size_t>(k)]; }
+  /// The y component of border k's unit vector; 0 ≤ k ≤ n, as cosBorder.
   double sinBorder(int k) const { return sin_[static_cast<std::size_t>(k)]; }
+  /// Bytes held by the two tables (capacities).
   std::size_t bytes() const { return (cos_.capacity() + sin_.capacity()) * sizeof(double); }
 
  private:
