@@ -24,6 +24,7 @@ struct IterationTiming {
 struct MapMemory {
   std::size_t graph = 0;       ///< global structure (topological graph, or dense grid)
   std::size_t local_grid = 0;  ///< local structures (descriptor, local grid, trajectory)
+  /// graph + local_grid, bytes.
   std::size_t total() const { return graph + local_grid; }
 };
 
@@ -36,9 +37,9 @@ struct Command {
 
 /// The result of one iteration.
 struct Step {
-  Command command;
-  IterationTiming timing;
-  MapMemory memory;
+  Command command;         ///< what to fly from the frame's time on
+  IterationTiming timing;  ///< where this iteration's time went, milliseconds
+  MapMemory memory;        ///< bytes the method's map holds after this iteration
 };
 
 /// An exploration method.

@@ -22,19 +22,26 @@ namespace omnitopo::planner {
 class Explorer : public ExplorationPolicy {
  public:
   /// limits: the vehicle's (one value for every part, EXPL-8); clock: monotonic seconds, used only to time the
-  /// modules (never to decide anything).
+  /// modules (never to decide anything). Error: the config is invalid (the field is named) or clock is empty
+  /// ("explorer.clock").
   static Result<Explorer> create(const ExplorerConfig& cfg, const VehicleLimits& limits, std::function<double()> clock);
 
   Result<Step> step(const Frame& frame) override;
   std::string name() const override { return "topo"; }
 
+  /// The topological graph grown so far.
   const TopoGraph& graph() const { return graph_; }
+  /// Counts since create().
   const ExplorerStats& stats() const { return stats_; }
   /// The target frontier being flown to, if any.
   NodeId target() const { return target_; }
+  /// The phase of the state machine (EXPL-8) after the last step().
   Phase phase() const { return phase_; }
+  /// The trajectory commanded by the last step().
   const Trajectory& trajectory() const { return motion_->trajectory(); }
+  /// The config in use, as given to create().
   const ExplorerConfig& config() const { return cfg_; }
+  /// The vehicle's limits, as given to create().
   const VehicleLimits& limits() const { return limits_; }
 
  private:

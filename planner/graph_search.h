@@ -13,7 +13,7 @@ namespace omnitopo::planner {
 /// A node path and its length in metres.
 struct GraphPath {
   std::vector<NodeId> nodes;  ///< from the source to the goal, both included
-  double cost = 0.0;
+  double cost = 0.0;          ///< sum of the edge costs along it (TopoGraph::edgeCost), metres
 };
 
 /// Undirected edges a search must not use (the explorer's edges found blocked in flight). Sorted keys: the
@@ -22,8 +22,11 @@ class EdgeSet {
  public:
   /// Adds the edge {a, b} (either order); no effect when it is there already.
   void insert(NodeId a, NodeId b);
+  /// True when the edge {a, b} (either order) was inserted.
   bool contains(NodeId a, NodeId b) const;
+  /// Number of distinct edges held.
   std::size_t size() const { return keys_.size(); }
+  /// Bytes held by the keys (capacity).
   std::size_t bytes() const { return keys_.capacity() * sizeof(std::uint64_t); }
 
  private:

@@ -30,6 +30,7 @@ struct Certificate {
   /// Least LocalGrid::clearanceBound over the samples (negative: left the window) when that is below
   /// CertificateConfig::exact_clearance_m; otherwise a lower bound on it of at least exact_clearance_m.
   double min_clearance_m = 0.0;
+  /// Samples taken, both ends included (1 for a trajectory with nothing left after from_t).
   std::size_t samples = 0;
   std::size_t reads = 0;       ///< samples whose clearanceBound was read (the others were bounded by a nearby one)
   bool inside_window = false;  ///< every sample inside the grid's window

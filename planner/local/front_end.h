@@ -22,6 +22,7 @@ struct FrontEndConfig {
   double goal_shift_m = 0.25;   ///< an end at rest without goal_margin_m moves up to this far to one with it (or,
                                 ///< when not free, to a free one), metres; less than the explorer's reach_radius
   double goal_margin_m = 0.15;  ///< the margin an end at rest wants (a visit there needs corridors of 0.25 m)
+  /// RRT-Connect's settings, for the segments blocked in the inflated grid (its Error is named "front_end.rrt").
   ompl_front::RrtConfig rrt;
   /// Names the bad field.
   Status validate() const;

@@ -41,11 +41,11 @@ struct LocalGridConfig {
 
 /// Counts of the last build.
 struct LocalGridStats {
-  std::size_t points_used = 0;        ///< points that fell inside the window
+  std::size_t points_used = 0;        ///< points that fell inside the grid (window() and its face margin)
   std::size_t points_outside = 0;     ///< finite points outside the window (ignored)
   std::size_t points_non_finite = 0;  ///< NaN or Inf points (ignored)
   std::size_t cells_unsupported = 0;  ///< cells with points but too few around them (outliers; not obstacles)
-  std::size_t occupied_cells = 0;
+  std::size_t occupied_cells = 0;     ///< cells with enough support: the obstacles
 };
 
 /// A sliding-window occupancy grid with its distance field, rebuilt from each frame.
@@ -62,6 +62,7 @@ class LocalGrid : public trajopt::ClearanceField {
 
   /// The window of the last build (world frame, metres).
   const Eigen::AlignedBox3d& window() const { return window_; }
+  /// True when p_W lies in window() (faces included): where the grid may judge clearance.
   bool inside(const Vec3& p_W) const { return window_.contains(p_W); }
   /// The distance field the optimiser's clearance() reads (exact transform over the whole grid); build() does
   /// not compute it, so that a frame that needs no optimisation does not pay for it.
@@ -69,6 +70,7 @@ class LocalGrid : public trajopt::ClearanceField {
   /// The same over the cells that meet region_W only (obstacles outside it are not seen, so distances are exact
   /// up to the distance from the region's faces); clearance() outside the region falls with the distance to it.
   void computeDistanceField(const Eigen::AlignedBox3d& region_W);
+  /// True once computeDistanceField() ran after the last build().
   bool hasDistanceField() const { return field_ready_; }
   /// Precondition: hasDistanceField(). Distance from p_W to the nearest occupied cell's centre, linearly
   /// interpolated between cell centres, less
@@ -84,11 +86,13 @@ class LocalGrid : public trajopt::ClearanceField {
   /// The occupied cell's centre nearest to p_W among all cells (brute force; for tests), nullopt if none.
   std::optional<Vec3> nearestOccupiedBruteForce(const Vec3& p_W) const;
 
+  /// The configuration it was created with.
   const LocalGridConfig& config() const { return cfg_; }
   /// Metres: free space is at least this far from every occupied cell.
   double vehicleRadius() const { return vehicle_radius_; }
   /// The usable window keeps this far from the grid's faces: one radius and one cell, metres.
   double faceMargin() const { return vehicle_radius_ + cfg_.resolution; }
+  /// Counts of the last build().
   const LocalGridStats& stats() const { return stats_; }
   /// Bytes held (capacity of the buffers; constant after create()).
   std::size_t bytes() const;

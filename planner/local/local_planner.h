@@ -54,10 +54,15 @@ namespace omnitopo::planner {
 
 /// Everything the local planner needs besides the vehicle's limits; validate() before use. Defaults: NLopt.
 struct LocalPlannerConfig {
+  /// The window, resolution and vehicle radius of the per-frame grid (LOCAL-1).
   LocalGridConfig grid;
+  /// How the node path becomes a collision-free polyline (LOCAL-3).
   FrontEndConfig front_end;
+  /// Which solver optimises the B-spline.
   trajopt::Backend backend = trajopt::Backend::NLopt;
+  /// The solver's iteration limit and tolerance.
   trajopt::OptimiserOptions optimiser;
+  /// Weights of the optimiser's cost terms (finite, ≥ 0: "local_planner.weights").
   trajopt::Weights weights;
   double limit_fraction = 0.9;           ///< the optimiser's control polygon aims at this fraction of the limits
   double cruise_fraction = 0.8;          ///< the reference timing cruises at this fraction of v_max
@@ -98,16 +103,22 @@ struct LocalPlanStats {
   bool fast_path = false;        ///< the previous plan was still certified and kept
   bool used_rrt = false;         ///< the front end needed RRT-Connect
   bool failed = false;           ///< no optimised trajectory passed the certificate
+  /// The fallback flown; None when an optimised (or the kept) trajectory passed the certificate.
   Fallback fallback = Fallback::None;
   double grid_ms = 0.0;   ///< LocalGrid::build (occupancy of this frame)
   double field_ms = 0.0;  ///< the distance field, computed only when the optimiser runs
+  /// Milliseconds, in the order declared: the front end; the optimisations (summed over the attempts); the certificates
+  /// (the kept plan's and every attempt's); the whole call, grid build included.
+  ///@{
   double front_end_ms = 0.0, optimise_ms = 0.0, certify_ms = 0.0, total_ms = 0.0;
+  ///@}
 };
 
 /// One call's answer.
 struct LocalPlan {
   Trajectory trajectory = Trajectory::hold(Vec3::Zero(), 0.0);  ///< from the given state at its time
   Certificate certificate;                                      ///< of trajectory, from the given time on
+  /// Counts and times of the call.
   LocalPlanStats stats;
   std::vector<Vec3> front_path;  ///< the front-end polyline (empty when it failed)
 };
@@ -127,7 +138,9 @@ class LocalPlanner {
   Result<LocalPlan> plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
                          bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
 
+  /// The grid built from the last call's frame.
   const LocalGrid& grid() const { return grid_; }
+  /// The configuration it was created with.
   const LocalPlannerConfig& config() const { return cfg_; }
   const VehicleLimits& limits() const { return limits_; }
   /// Bytes held: the grid, the kept plan.
