@@ -34,8 +34,8 @@ struct Node {
   NodeId id;
   /// FRONTIER until it is visited, then WAYPOINT for good.
   NodeType type = NodeType::Frontier;
-  /// World position, metres, finite (GRAPH-9): a frontier where its candidate was placed; a waypoint where the
-  /// vehicle was when it visited it (the visit moves the node there).
+  /// World position, metres, finite (GRAPH-9): a frontier where it was placed (its candidate, or addFrontier's
+  /// position); a waypoint where the vehicle was when it visited it (the visit moves the node there).
   Vec3 position_W = Vec3::Zero();
   PackedDescriptor descriptor;  ///< n sectors for a waypoint, empty for a frontier (GRAPH-4, DESC-8)
   std::vector<Edge> adjacent;   ///< N_adj, ascending by id; N^f_adj is TopoGraph::frontierNeighbours
@@ -65,7 +65,7 @@ struct GraphConfig {
   FrontierConfig frontier;
   /// How sight lines are judged: redundancy filter, line-of-sight edges, node correction (VIS-3, VIS-4).
   VisibilityConfig visibility;
-  double min_node_spacing = 1.0;  ///< a candidate nearer than this to any node is dropped, metres
+  double min_node_spacing = 1.0;  ///< a candidate this near any node not seen behind an obstacle is dropped, metres
   /// A candidate nearer than this to a FRONTIER is dropped too (metres; below min_node_spacing it changes
   /// nothing): that frontier's own visit will look there. A waypoint's look is already taken, and the redundancy
   /// filter judges what it saw. Tunnel seeds 1-3: 0.74x the exploration time of 1 m.
@@ -101,7 +101,7 @@ struct VisitReport {
 
 /// The verdict of node correction on a target.
 enum class TargetCheck {
-  Valid,    ///< the current descriptor sees a clear line to it, or cannot judge it (out of range)
+  Valid,    ///< no obstacle of the current descriptor on the line to it (Clear, BlockedByUnknown or OutOfRange)
   Invalid,  ///< an obstacle of the current descriptor stands on the line to it: remove it
 };
 
@@ -112,17 +112,24 @@ class TopoGraph {
   static Result<TopoGraph> create(const GraphConfig& cfg);
 
   /// Adds the start waypoint at position_W with descriptor D and grows frontiers from it. Only once.
+  /// Error (the graph unchanged, GRAPH-10): a start exists already, position_W is not finite, or D's size, d_max
+  /// or entries do not fit the graph's descriptor config.
   Result<VisitReport> addStart(const Vec3& position_W, const Descriptor& D);
   /// Visits frontier id from position_W (where D was taken; the node moves there): FRONTIER → WAYPOINT,
-  /// new frontiers from D not observed by any other waypoint, and line-of-sight edges from D.
+  /// new frontiers from D not observed by any other waypoint, and line-of-sight edges from D (GRAPH-11 to 13).
+  /// Error (the graph unchanged): id is not a live FRONTIER, position_W is not finite, or D does not fit the graph.
   Result<VisitReport> visit(NodeId id, const Vec3& position_W, const Descriptor& D);
   /// Adds a frontier at position_W joined to the waypoint parent (no checks of sight; a low-level operation).
+  /// Error (the graph unchanged): parent is not a live WAYPOINT, or position_W is not finite.
   Result<NodeId> addFrontier(const Vec3& position_W, NodeId parent);
-  /// Joins two distinct existing nodes that are not yet joined.
+  /// Joins two distinct existing nodes that are not yet joined. Error (the graph unchanged): either is not live,
+  /// a == b, or they are joined already.
   Status connect(NodeId a, NodeId b);
-  /// Removes a frontier node and every edge to it (node correction, unreachable targets).
+  /// Removes a frontier node and every edge to it (node correction, unreachable targets). Error (the graph
+  /// unchanged): id is not a live FRONTIER.
   Status removeFrontier(NodeId id);
-  /// Node correction's check of target against descriptor D taken at position_W (VIS-4).
+  /// Node correction's check of target against descriptor D taken at position_W (VIS-4). Error: target is not
+  /// live, position_W is not finite, or D does not fit the graph.
   Result<TargetCheck> checkTarget(NodeId target, const Vec3& position_W, const Descriptor& D) const;
   /// True when a waypoint other than except within redundancy_range of p (d_max when 0) sees p with a Clear
   /// sight line (the redundancy filter, GRAPH-11).
