@@ -34,7 +34,9 @@ struct Certificate {
   std::size_t samples = 0;
   std::size_t reads = 0;       ///< samples whose clearanceBound was read (the others were bounded by a nearby one)
   bool inside_window = false;  ///< every sample inside the grid's window
-  bool ok = false;             ///< all limits met: max_speed ≤ v_max, max_acc ≤ a_max, min_clearance ≥ radius
+  /// All limits met: every sample finite and inside the window, max_speed ≤ v_max, max_acc ≤ a_max (both within a
+  /// relative 1e-9), min_clearance_m ≥ the vehicle radius.
+  bool ok = false;
 };
 
 /// Samples traj from max(from_t, start) to its end every ≤ cfg.sample_dt (both ends included); precondition:

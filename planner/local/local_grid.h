@@ -78,8 +78,8 @@ class LocalGrid : public trajopt::ClearanceField {
   /// distance to the window. A large value (the window's diagonal) when nothing is occupied.
   double clearance(const Vec3& p_W, Vec3* grad_W) const override;
   /// A lower bound on the distance from p_W to any point of an occupied cell: the distance to the nearest
-  /// occupied centre less half a cell diagonal, exact up to bound_range_m (reported as bound_range_m beyond);
-  /// negative outside the window. Reads the occupancy only, not the distance field.
+  /// occupied centre less half a cell diagonal, exact up to bound_range_m (a centre farther away counts as
+  /// bound_range_m away); negative outside the window. Reads the occupancy only, not the distance field.
   double clearanceBound(const Vec3& p_W) const;
   /// Inside the window and clearanceBound(p_W) ≥ vehicle_radius + margin.
   bool free(const Vec3& p_W, double margin = 0.0) const;
