@@ -54,7 +54,7 @@ namespace omnitopo::planner {
 
 /// Everything the local planner needs besides the vehicle's limits; validate() before use. Defaults: NLopt.
 struct LocalPlannerConfig {
-  /// The window, resolution and vehicle radius of the per-frame grid (LOCAL-1).
+  /// The per-frame grid: window, resolution, obstacle support (LOCAL-1).
   LocalGridConfig grid;
   /// How the node path becomes a collision-free polyline (LOCAL-3).
   FrontEndConfig front_end;
