@@ -133,8 +133,8 @@ class LocalPlanner {
 
   /// Plan from `state` along `guide_W` (the global node path, ≥ 1 point) using only `frame`'s points; ends at
   /// rest when the front-end path is not cut (FrontEndPath::cut) and is_final_target. bounds_W: the flight
-  /// volume, if known. Error for bad input (non-finite state, empty or non-finite guide, bad pose); otherwise a
-  /// plan.
+  /// volume, if known. Error for bad input (non-finite state, empty or non-finite guide, bad pose, the body
+  /// outside bounds_W: "local_grid.bounds"); otherwise a plan.
   Result<LocalPlan> plan(const Frame& frame, const VehicleState& state, const std::vector<Vec3>& guide_W,
                          bool is_final_target, const std::optional<Eigen::AlignedBox3d>& bounds_W = std::nullopt);
 
