@@ -12,7 +12,7 @@ namespace omnitopo {
 struct NodeId {
   /// The value of the invalid id (never handed out).
   static constexpr std::uint32_t kInvalid = std::numeric_limits<std::uint32_t>::max();
-  /// Ids are handed out in increasing order from 0 and never reused (GRAPH-6).
+  /// The id's number: TopoGraph hands ids out in increasing order from 0 and never reuses one (GRAPH-6).
   std::uint32_t value = kInvalid;
   /// False for NodeId{} (kInvalid).
   constexpr bool valid() const { return value != kInvalid; }

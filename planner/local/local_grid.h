@@ -41,7 +41,7 @@ struct LocalGridConfig {
 
 /// Counts of the last build.
 struct LocalGridStats {
-  std::size_t points_used = 0;        ///< points that fell inside the grid (window() and its face margin)
+  std::size_t points_used = 0;        ///< points that fell inside the grid (which reaches beyond window())
   std::size_t points_outside = 0;     ///< finite points outside the window (ignored)
   std::size_t points_non_finite = 0;  ///< NaN or Inf points (ignored)
   std::size_t cells_unsupported = 0;  ///< cells with points but too few around them (outliers; not obstacles)
