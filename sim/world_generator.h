@@ -27,29 +27,33 @@ enum class GeneratedKind {
 /// One parameter of a kind: a given value must lie in [lo, hi]; an omitted one is drawn uniformly in
 /// [draw_lo, draw_hi] (a fixed default when they are equal), rounded for integer parameters.
 struct GeneratorParam {
-  const char* name;
-  double lo, hi;
-  double draw_lo, draw_hi;
-  bool integer;
+  const char* name;  ///< the key in a world name ("cells_x", "door_min", ...)
+  ///@{
+  double lo, hi;  ///< the range a value given in the name must lie in
+  ///@}
+  ///@{
+  double draw_lo, draw_hi;  ///< the range an omitted value is drawn from (equal: a fixed default)
+  ///@}
+  bool integer;     ///< drawn and given values are whole numbers
   const char* doc;  ///< unit and meaning
 };
 
 /// A parsed generated-world name.
 struct GeneratorSpec {
-  GeneratedKind kind = GeneratedKind::Rooms;
-  std::optional<std::uint64_t> seed;    ///< the world's seed; the run's seed when the name gives none
-  std::map<std::string, double> given;  ///< parameter values fixed by the name
+  GeneratedKind kind = GeneratedKind::Rooms;  ///< the family
+  std::optional<std::uint64_t> seed;          ///< the world's seed; the run's seed when the name gives none
+  std::map<std::string, double> given;        ///< parameter values fixed by the name
 };
 
 /// A doorway: the gap in a wall, centred at `centre` (x, y), `width` metres wide.
 struct Doorway {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double width = 0.0;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< the middle of the gap (x, y), metres
+  double width = 0.0;                                ///< the gap's width, metres
 };
 
 /// A generated world and what it promises (SIM-9).
 struct GeneratedWorld {
-  World world;
+  World world;                           ///< the boxes, cylinders and walls, with bounds and start
   std::map<std::string, double> params;  ///< every parameter's value, given or drawn
   std::vector<Vec3> places;              ///< a point in every room, cell, aisle: each reachable by the body
   std::vector<Doorway> doors;            ///< every doorway (rooms, office)
