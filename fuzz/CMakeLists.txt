@@ -4,7 +4,7 @@
 include_directories(${PROJECT_SOURCE_DIR})
 function(omnitopo_add_fuzzer name)
   add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/target.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE ${ARGN} omnitopo_options)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()
 omnitopo_add_subdirectories()

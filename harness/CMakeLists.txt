@@ -9,7 +9,7 @@ add_library(omnitopo_harness STATIC
   odometry_buffer.cpp
   supervisor.cpp
 )
-target_link_libraries(omnitopo_harness PUBLIC omnitopo_planner omnitopo_local PRIVATE omnitopo_options)
+target_link_libraries(omnitopo_harness PUBLIC omnitopo_planner omnitopo_local)
 if(NOT OMNITOPO_FUZZ)
   omnitopo_add_subdirectories()
 endif()

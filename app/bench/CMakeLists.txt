@@ -8,4 +8,4 @@ add_library(omnitopo_bench STATIC
   method_run.cpp
 )
 target_link_libraries(omnitopo_bench PUBLIC omnitopo_explore omnitopo_dense omnitopo_sim omnitopo_plot
-  nlohmann_json::nlohmann_json PRIVATE omnitopo_options)
+  nlohmann_json::nlohmann_json)

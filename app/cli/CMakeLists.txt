@@ -14,7 +14,6 @@ else()
   set(omnitopo_bag_libs)
 endif()
 add_executable(omnitopo main.cpp atsp_command.cpp ${omnitopo_bag_source} bench_command.cpp config_command.cpp data_dir.cpp demo_command.cpp explore_command.cpp)
-target_link_libraries(omnitopo PRIVATE omnitopo_core omnitopo_tsplib omnitopo_atsp omnitopo_explore omnitopo_bench ${omnitopo_bag_libs} CLI11::CLI11 nlohmann_json::nlohmann_json
-  omnitopo_options)
+target_link_libraries(omnitopo PRIVATE omnitopo_core omnitopo_tsplib omnitopo_atsp omnitopo_explore omnitopo_bench ${omnitopo_bag_libs} CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `bench` and `explore` find the data folder's worlds (overridden by $OMNITOPO_DATA_DIR or --data).
 set_source_files_properties(data_dir.cpp PROPERTIES COMPILE_DEFINITIONS OMNITOPO_DATA_DIR="${OMNITOPO_DATA_DIR}")

@@ -7,4 +7,4 @@ add_library(omnitopo_dense STATIC
   occupancy_grid.cpp
   viewpoint.cpp
 )
-target_link_libraries(omnitopo_dense PUBLIC omnitopo_planner omnitopo_atsp omnitopo_core PRIVATE omnitopo_options)
+target_link_libraries(omnitopo_dense PUBLIC omnitopo_planner omnitopo_atsp omnitopo_core)

@@ -34,7 +34,7 @@ add_dependencies(omnitopo_ros omnitopo_ros_messages)
 # ROS headers are third-party: included as system headers so that the project's warning flags do not apply.
 target_include_directories(omnitopo_ros SYSTEM PUBLIC ${OMNITOPO_MSG_GEN} ${roscpp_INCLUDE_DIRS} ${rosbag_INCLUDE_DIRS})
 target_link_libraries(omnitopo_ros PUBLIC omnitopo_harness omnitopo_planner ${roscpp_LIBRARIES} ${rosbag_LIBRARIES}
-  nlohmann_json::nlohmann_json PRIVATE omnitopo_options)
+  nlohmann_json::nlohmann_json)
 # ROS1's message headers use std::allocator<void>::rebind, which C++20 removed: the ROS code is C++17, and its
 # public interface to C++20 code is ROS-free (harness/bag_files.h; the node's parts in app/ros).
 set_target_properties(omnitopo_ros PROPERTIES CXX_STANDARD 17)

@@ -4,7 +4,7 @@ add_executable(dense_tests test_ray_cast.cpp test_dense_explorer.cpp test_fronti
 target_link_libraries(dense_tests PRIVATE omnitopo_bench rapidcheck rapidcheck_gtest GTest::gtest_main)
 gtest_discover_tests(dense_tests TEST_PREFIX "dense." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_executable(test_bench_cli test_bench_cli.cpp)
-target_link_libraries(test_bench_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main omnitopo_options)
+target_link_libraries(test_bench_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_bench_cli PRIVATE OMNITOPO_EXE="$<TARGET_FILE:omnitopo>")
 add_dependencies(test_bench_cli omnitopo)
 gtest_discover_tests(test_bench_cli TEST_PREFIX "cli." PROPERTIES TIMEOUT 400)
