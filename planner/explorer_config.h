@@ -17,7 +17,9 @@ enum class LocalMotion {
 
 /// Everything the explorer needs besides the vehicle's limits; validate() before use.
 struct ExplorerConfig {
+  /// The topological graph's config (descriptor, frontiers, sight lines, spacing, flight bounds).
   GraphConfig graph;
+  /// Target selection (PLAN-2).
   GlobalPlannerConfig global;
   double reach_radius = 0.3;         ///< a target this near (horizontally) is visited, metres
   double correction_range = 5.0;     ///< node correction judges targets nearer than this, metres (braking from

@@ -55,8 +55,8 @@ struct VisitSituation {
 struct VisitRules {
   double reach_radius = 0.3;          ///< metres
   double corridor_half_width = 0.25;  ///< metres
-  int visit_wait_frames = 3;
-  double visit_clearance = 0.5;  ///< metres (0: never step aside)
+  int visit_wait_frames = 3;          ///< frames waited at most for one without a return inside corridor_half_width
+  double visit_clearance = 0.5;       ///< metres (0: never step aside)
 };
 
 /// What a frame does about the visit.
@@ -103,10 +103,10 @@ struct FlightSituation {
 
 /// The rules of an attempt (ExplorerConfig).
 struct FlightRules {
-  double progress_timeout_s = 6.0;
-  int blocked_confirmations = 2;  ///< 0: no blocked check
-  double blocked_visit_margin = 0.5;
-  double attempt_grace_s = 3.0;
+  double progress_timeout_s = 6.0;    ///< no progress for this long fails the attempt, seconds
+  int blocked_confirmations = 2;      ///< 0: no blocked check
+  double blocked_visit_margin = 0.5;  ///< a block this near the target on the final leg is visited, metres
+  double attempt_grace_s = 3.0;       ///< a trajectory that ended this long ago without the visit fails, seconds
 };
 
 /// What the flight does.
@@ -123,8 +123,8 @@ FlightAction decideFlight(const FlightSituation& s, const FlightRules& r);
 
 /// The least remaining path length since the target was chosen and when it was reached.
 struct Progress {
-  double best_m = 0.0;
-  double since_s = 0.0;
+  double best_m = 0.0;   ///< the least remaining path length so far, metres
+  double since_s = 0.0;  ///< when it was reached, seconds
 };
 /// Metres the remaining path must shrink by to count as progress.
 inline constexpr double kProgressStepM = 0.05;

@@ -64,9 +64,11 @@ class Motion {
   void halt(const Vec3& position, double t);
 
  protected:
+  /// limits: the vehicle's; clock: monotonic seconds, used only to time the modules.
   Motion(const VehicleLimits& limits, std::function<double()> clock);
-  VehicleLimits limits_;
-  std::function<double()> clock_;  // monotonic seconds: times the modules, never decides anything
+  VehicleLimits limits_;           ///< the vehicle's limits
+  std::function<double()> clock_;  ///< monotonic seconds: times the modules, never decides anything
+  /// The trajectory being flown (world frame); a hold at the origin before the first plan.
   Trajectory trajectory_ = Trajectory::hold(Vec3::Zero(), 0.0);
 };
 

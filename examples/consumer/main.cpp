@@ -57,7 +57,8 @@ int main() {
   }
   std::printf("graph: %zu frontier(s) from the start waypoint\n", start.value().added.size());
 
-  auto explorer = omnitopo::planner::Explorer::create(cfg, monotonicSeconds);
+  const omnitopo::planner::VehicleLimits limits;  // the paper's 2 m/s, 2 m/s², a 0.15 m body
+  auto explorer = omnitopo::planner::Explorer::create(cfg, limits, monotonicSeconds);
   if (!explorer.ok()) {
     std::fprintf(stderr, "explorer: %s\n", explorer.error().describe().c_str());
     return 1;

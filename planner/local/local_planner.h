@@ -142,6 +142,7 @@ class LocalPlanner {
   const LocalGrid& grid() const { return grid_; }
   /// The configuration it was created with.
   const LocalPlannerConfig& config() const { return cfg_; }
+  /// The vehicle's limits it was created with.
   const VehicleLimits& limits() const { return limits_; }
   /// Bytes held: the grid, the kept plan.
   std::size_t bytes() const;
