@@ -116,7 +116,9 @@ std::vector<AzimuthInterval> DepthPipeline::pairSectors() const {
   std::vector<AzimuthInterval> out;
   for (const VirtualPair& p : pairs_) {
     const double c = azimuthDeg(p.R_B_V.col(2), up_B_);
-    out.push_back({c - cfg_.view.hfov_deg / 2.0, c + cfg_.view.hfov_deg / 2.0});
+    double from = c - cfg_.view.hfov_deg / 2.0;
+    from -= 360.0 * std::floor((from + 180.0) / 360.0);
+    out.push_back({from, from + cfg_.view.hfov_deg});
   }
   return out;
 }

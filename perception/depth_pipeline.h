@@ -111,7 +111,8 @@ class DepthPipeline {
   const DepthPipelineConfig& config() const noexcept { return cfg_; }
   /// The virtual pairs, in the order of DepthFrame::pairs and DepthFrame::ranges.
   const std::vector<VirtualPair>& pairs() const noexcept { return pairs_; }
-  /// Disparities a matcher must search (a multiple of 16) to reach min_range at the widest baseline.
+  /// Disparities a matcher must search (a multiple of 16) to reach min_range at the widest baseline, at most 512
+  /// (SGBM's limit): when that is not enough, points nearer than f * baseline / 511 are not matched.
   int requiredDisparities() const;
   /// Each pair's azimuth interval (its views' centre azimuth +- hfov / 2), degrees, in the order of pairs();
   /// not wrapped, so from_deg may be below -180.

@@ -10,7 +10,8 @@ Status SgbmConfig::validate() const {
   if (block_size < 3 || block_size > 11 || block_size % 2 == 0) return Error{"must be odd, 3 to 11", "block_size"};
   if (uniqueness_ratio < 0 || uniqueness_ratio > 100) return Error{"must be 0 to 100", "uniqueness_ratio"};
   if (disp12_max_diff > 64) return Error{"must be at most 64 (negative: off)", "disp12_max_diff"};
-  if (speckle_window < 0 || speckle_range < 0) return Error{"must be >= 0", "speckle_window"};
+  if (speckle_window < 0) return Error{"must be >= 0", "speckle_window"};
+  if (speckle_range < 0) return Error{"must be >= 0", "speckle_range"};
   if (pre_filter_cap < 1 || pre_filter_cap > 63) return Error{"must be 1 to 63", "pre_filter_cap"};
   return Ok{};
 }

@@ -31,8 +31,10 @@ Status TunnelConfig::validate() const {
   if (junctions_y < 1 || junctions_y > 100) return Error{"must be in 1..100", "junctions_y"};
   if (!positive(width_min)) return Error{"must be positive", "width_min"};
   if (!(width_max >= width_min) || !std::isfinite(width_max)) return Error{"must be >= width_min", "width_max"};
-  if (size_x / junctions_x < width_max + 1.0 || size_y / junctions_y < width_max + 1.0)
-    return Error{"junction spacing must exceed width_max + 1 m", "junctions_x"};
+  if (size_x / junctions_x < width_max + 1.0)
+    return Error{"junction spacing size_x / junctions_x must exceed width_max + 1 m", "junctions_x"};
+  if (size_y / junctions_y < width_max + 1.0)
+    return Error{"junction spacing size_y / junctions_y must exceed width_max + 1 m", "junctions_y"};
   if (!(loop_probability >= 0.0 && loop_probability <= 1.0)) return Error{"must be in [0, 1]", "loop_probability"};
   if (dead_ends < 0 || dead_ends > 1000) return Error{"must be in 0..1000", "dead_ends"};
   if (!(start_z > 0.0 && start_z < size_z)) return Error{"must be inside (0, size_z)", "start_z"};

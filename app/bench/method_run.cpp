@@ -17,29 +17,10 @@ double steadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// What every run needs before a policy: the world, its ground truth and the coverage tracker (which points to
-// the ground truth, so the whole stays where it was built).
-struct Simulated {
-  sim::World world;
-  std::optional<sim::GroundTruth> gt;
-  std::optional<sim::CoverageTracker> tracker;
-};
-
-Result<std::unique_ptr<Simulated>> simulator(const MethodRun& run, explore::RunConfig& rc) {
+Result<std::unique_ptr<ScoredWorld>> simulator(const MethodRun& run, explore::RunConfig& rc) {
   rc.setSeed(run.seed);
   if (Status s = rc.validate(); !s) return s.error();
-  auto world = buildWorld(run.world, run.seed, rc.vehicle.radius);
-  if (!world.ok()) return world.error();
-  auto gt = sim::GroundTruth::build(world.value(), rc.ground_truth);
-  if (!gt.ok()) return gt.error();
-  if (Status s = sim::checkStartClear(world.value(), rc.vehicle.radius); !s) return s.error();
-  auto reachable = sim::computeReachable(gt.value(), world.value().start, rc.vehicle.radius);
-  if (!reachable.ok()) return reachable.error();
-  auto out = std::make_unique<Simulated>();
-  out->world = std::move(world).value();
-  out->gt.emplace(std::move(gt).value());
-  out->tracker.emplace(*out->gt, std::move(reachable).value());
-  return out;
+  return buildScoredWorld(run.world, run.seed, rc);
 }
 
 dense::SensorLayout layoutOf(const sim::SensorConfig& s) {
@@ -67,6 +48,22 @@ Result<sim::World> buildWorld(const WorldSpec& spec, std::uint64_t seed, double 
   sim::WorldLoadConfig load;
   load.vehicle_radius = vehicle_radius;
   return sim::makeWorld(spec.name_or_path, seed, load);
+}
+
+Result<std::unique_ptr<ScoredWorld>> buildScoredWorld(const WorldSpec& spec, std::uint64_t seed,
+                                                      const explore::RunConfig& rc) {
+  auto world = buildWorld(spec, seed, rc.vehicle.radius);
+  if (!world.ok()) return world.error();
+  auto gt = sim::GroundTruth::build(world.value(), rc.ground_truth);
+  if (!gt.ok()) return gt.error();
+  if (Status s = sim::checkStartClear(world.value(), rc.vehicle.radius); !s) return s.error();
+  auto reachable = sim::computeReachable(gt.value(), world.value().start, rc.vehicle.radius);
+  if (!reachable.ok()) return reachable.error();
+  auto out = std::make_unique<ScoredWorld>();
+  out->world = std::move(world).value();
+  out->gt.emplace(std::move(gt).value());
+  out->tracker.emplace(*out->gt, std::move(reachable).value());
+  return out;
 }
 
 Result<std::size_t> buildSimulatorOnly(const MethodRun& run) {

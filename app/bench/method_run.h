@@ -3,6 +3,8 @@
 // `omnitopo explore` (report.json, progress.csv, coverage.png, map.png). Used by `explore` and by `bench`.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +23,18 @@ struct WorldSpec {
 
 /// The world of a spec (seeded for built-in ones); vehicle_radius for the start check of YAML worlds.
 Result<sim::World> buildWorld(const WorldSpec& spec, std::uint64_t seed, double vehicle_radius);
+
+/// What every run needs before a policy: the world, its ground truth and the coverage tracker over the space
+/// reachable from the start (the tracker points to the ground truth, so the whole stays where it was built).
+struct ScoredWorld {
+  sim::World world;
+  std::optional<sim::GroundTruth> gt;
+  std::optional<sim::CoverageTracker> tracker;
+};
+
+/// The scored world of a spec: buildWorld, its ground truth, the start clear of the vehicle, the reachable set.
+Result<std::unique_ptr<ScoredWorld>> buildScoredWorld(const WorldSpec& spec, std::uint64_t seed,
+                                                      const explore::RunConfig& rc);
 
 /// Everything one run needs.
 struct MethodRun {

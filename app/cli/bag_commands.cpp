@@ -35,29 +35,6 @@ harness::SceneFn sceneOf(const planner::Explorer& e) {
   };
 }
 
-// The world of a run with its ground truth and coverage sets (what bench::runMethod builds before a policy).
-struct Scored {
-  sim::World world;
-  std::optional<sim::GroundTruth> gt;
-  std::optional<sim::CoverageTracker> tracker;
-};
-
-Result<std::unique_ptr<Scored>> scoredWorld(const bench::WorldSpec& spec, std::uint64_t seed,
-                                            const explore::RunConfig& rc) {
-  auto world = bench::buildWorld(spec, seed, rc.vehicle.radius);
-  if (!world.ok()) return world.error();
-  auto gt = sim::GroundTruth::build(world.value(), rc.ground_truth);
-  if (!gt.ok()) return gt.error();
-  if (Status s = sim::checkStartClear(world.value(), rc.vehicle.radius); !s) return s.error();
-  auto reachable = sim::computeReachable(gt.value(), world.value().start, rc.vehicle.radius);
-  if (!reachable.ok()) return reachable.error();
-  auto out = std::make_unique<Scored>();
-  out->world = std::move(world).value();
-  out->gt.emplace(std::move(gt).value());
-  out->tracker.emplace(*out->gt, std::move(reachable).value());
-  return out;
-}
-
 // Replay's sink: the flown path is the recorded one; coverage, when a world is given, is what the sensor's
 // noise-free rays from the recorded poses pass through (the simulator's scoring, applied to the bag's poses).
 class ReplayRecord final : public harness::CommandSink {
@@ -110,12 +87,12 @@ void runReplay(ReplayOptions o) {
   if (!rc.ok()) fail("replay", rc.error().describe());
   explore::RunConfig cfg = rc.value();
   cfg.setSeed(o.seed);
-  std::unique_ptr<Scored> scored;
+  std::unique_ptr<bench::ScoredWorld> scored;
   planner::ExplorerConfig ex = cfg.explorer;
   if (!o.world.empty()) {
     bench::WorldSpec spec;
     spec.name_or_path = resolveWorld(o.world);
-    auto s = scoredWorld(spec, o.seed, cfg);
+    auto s = bench::buildScoredWorld(spec, o.seed, cfg);
     if (!s.ok()) fail("replay", s.error().describe());
     scored = std::move(s).value();
     ex.graph.bounds = Box{scored->world.bounds.min, scored->world.bounds.max};
@@ -193,9 +170,9 @@ Result<nlohmann::json> runExploreToBag(const bench::MethodRun& run, const std::s
   explore::RunConfig rc = run.config;
   rc.setSeed(run.seed);
   if (Status s = rc.validate(); !s) return s.error();
-  auto scored = scoredWorld(run.world, run.seed, rc);
+  auto scored = bench::buildScoredWorld(run.world, run.seed, rc);
   if (!scored.ok()) return scored.error();
-  Scored& w = *scored.value();
+  bench::ScoredWorld& w = *scored.value();
   planner::ExplorerConfig ex = rc.explorer;
   ex.graph.bounds = Box{w.world.bounds.min, w.world.bounds.max};
   auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);

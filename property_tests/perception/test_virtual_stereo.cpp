@@ -364,6 +364,12 @@ TEST(DepthPipeline, degradedInputsAreReportedNeverFatal) {
   ASSERT_TRUE(rig.ok());
   DepthPipelineConfig cfg;
   const DepthPipeline pipe = DepthPipeline::build(rig.value(), cfg).value();
+  // The pair sectors are AzimuthIntervals: from in [-180, 180), to = from + the views' width.
+  for (const AzimuthInterval& a : pipe.pairSectors()) {
+    EXPECT_GE(a.from_deg, -180.0);
+    EXPECT_LT(a.from_deg, 180.0);
+    EXPECT_NEAR(a.to_deg - a.from_deg, cfg.view.hfov_deg, 1e-9);
+  }
   SgbmConfig sc;
   sc.num_disparities = pipe.requiredDisparities();
   SgbmMatcher sgbm(sc);

@@ -97,6 +97,10 @@ struct IpoptOptimiser::App {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
 };
 
+IpoptOptimiser::IpoptOptimiser(const OptimiserOptions& options) : options_(options) {}
+
+IpoptOptimiser::~IpoptOptimiser() = default;
+
 Result<OptimiserResult> IpoptOptimiser::optimise(const SplineProblem& problem) {
   if (Status s = problem.validate(); !s) return s.error();
   const SplineCost cost(problem);
@@ -109,7 +113,7 @@ Result<OptimiserResult> IpoptOptimiser::optimise(const SplineProblem& problem) {
     app->Options()->SetNumericValue("tol", options_.tolerance);
     app->Options()->SetNumericValue("acceptable_tol", 10.0 * options_.tolerance);
     if (app->Initialize() != Ipopt::Solve_Succeeded) return Error{"Ipopt failed to initialise", "optimiser.ipopt"};
-    app_ = std::make_shared<App>(App{app});
+    app_ = std::make_unique<App>(App{app});
   }
   Ipopt::IpoptApplication* app = Ipopt::GetRawPtr(app_->app);
   Ipopt::SmartPtr<SplineTnlp> nlp = new SplineTnlp(cost);

@@ -14,7 +14,12 @@ class IpoptOptimiser : public TrajectoryOptimiser {
  public:
   /// Options are not checked here (makeOptimiser checks them); the Ipopt application is created on the
   /// first optimise(), so construction is cheap and cannot fail.
-  explicit IpoptOptimiser(const OptimiserOptions& options) : options_(options) {}
+  explicit IpoptOptimiser(const OptimiserOptions& options);
+  ~IpoptOptimiser() override;
+  /// Not copyable: a copy would share one Ipopt application, which is not safe to use from two threads.
+  IpoptOptimiser(const IpoptOptimiser&) = delete;
+  /// Not copyable (see the copy constructor).
+  IpoptOptimiser& operator=(const IpoptOptimiser&) = delete;
   Result<OptimiserResult> optimise(const SplineProblem& problem) override;
   /// "ipopt": explicit constraints, deterministic.
   OptimiserSpecs specs() const override { return {"ipopt", true, true}; }
@@ -22,7 +27,7 @@ class IpoptOptimiser : public TrajectoryOptimiser {
  private:
   OptimiserOptions options_;
   struct App;  // the Ipopt application, created on the first solve and reused
-  std::shared_ptr<App> app_;
+  std::unique_ptr<App> app_;
 };
 
 }  // namespace omnitopo::trajopt
