@@ -1,0 +1,1 @@
+omnitopo_add_fuzzer(run_config omnitopo_explore)

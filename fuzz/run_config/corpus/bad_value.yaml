@@ -1,0 +1,1 @@
+sim: {max_sim_time_s: -1}
