@@ -4,6 +4,7 @@ add_library(omnitopo_atsp STATIC
   assignment.cpp
   branch_and_bound.cpp
   cost_matrix.cpp
+  families.cpp
   held_karp.cpp
   initial_tour.cpp
   local_search.cpp

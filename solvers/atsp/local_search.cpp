@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "omnitopo/solvers/atsp/assignment.h"
+#include "omnitopo/solvers/atsp/held_karp.h"
 #include "omnitopo/solvers/atsp/initial_tour.h"
 #include "omnitopo/solvers/atsp/rng.h"
 #include "omnitopo/solvers/atsp/work_matrix.h"
@@ -19,14 +20,29 @@ using detail::Rng;
 // assignment reduced cost (kro124p 1.5x, ftv64 4x less work); 5 or 7 candidates cost more than they gained.
 constexpr int kCandidates = 6;   // cheapest successors and predecessors per node
 constexpr int kKickWindow = 30;  // longest segment a kick moves (50: 1.4x more work on kro124p)
-// LK steps per move: two (a sequential 5-opt move), the kBreadth best open first steps each tried one
-// level deeper. Sequential 5-opt with breadth 3 needed 4-10x less work on ft53 than depth 3 with breadth 1.
-constexpr int kBreadth = 3;
+
+/// How far the LK chain looks: at most `steps` steps (2k + 1-opt moves), trying the breadth[d] open steps of
+/// largest gain one step deeper at depth d.
+struct Neighbourhood {
+  int steps;
+  int breadth[2];  // at depth 0, and at every later depth
+};
+// The walks alternate two neighbourhoods. Shallow, sequential 5-opt with breadth 3, is the fast one on
+// TSPLIB (4-10x less work on ft53 than depth 3 with breadth 1). Deep, 13-opt chains of breadth 1, is what
+// random uniform costs need, whose local optima lie far apart (15-40 arcs from the optimum at n = 100-150):
+// generated uniform n = 50-100, 6 seeds each, 5000-kick cap: shallow alone missed the optimum in 8 of 30
+// runs, alternating in 2; TSPLIB tuning set (seeds 1-40, work to reach the optimum) about the same as
+// shallow alone, where deep alone took 1.8x longer (ft53 3.4x).
+constexpr Neighbourhood kShallow{2, {3, 0}};
+constexpr Neighbourhood kDeep{6, {1, 1}};
+constexpr int kMaxBreadth = 3;
+// Up to this n the bound is Held-Karp's optimum (2^9 * 9 * 8 B = 36 KiB of table, microseconds).
+constexpr std::size_t kExactBoundMaxN = 10;
 
 /// A Hamiltonian path held as forward runs of the current tour (never reversed): run r covers tour
 /// positions lo, lo+1, ..., lo+len-1 (cyclic) and starts at path index first[r].
 struct Path {
-  static constexpr int kMaxRuns = 5;  // two steps
+  static constexpr int kMaxRuns = 2 * kDeep.steps + 1;
   int lo[kMaxRuns];
   int len[kMaxRuns];
   int first[kMaxRuns];
@@ -115,6 +131,8 @@ class Search {
   void pushAll() {
     for (int v : tour_) push(v);
   }
+  /// Chooses how far the chain looks (the walks alternate neighbourhoods).
+  void setNeighbourhood(const Neighbourhood& nb) { nb_ = nb; }
 
   /// Random local double bridge A B C D -> A D C B (|B|, |C|, |D| <= a window): the reversal-free 4-opt
   /// move that no sequential move undoes at once (a segment swap A C B is a 3-opt move the chain reverts).
@@ -172,21 +190,21 @@ class Search {
     }
   }
 
-  // --- the path s_ ... e: a node's offset t = pos - pos(s_) (mod n) on the tour, mapped to a path index ---
-  /// The order of the path after at most one step (ib, id1): P[0, ib) P[id1, n) P[ib, id1) of the tour's
-  /// offsets; ib = id1 = n is the tour itself. Index and offset are O(1) (a run list would need a search).
-  struct View {
-    int ib, id1;
-    int index(int t, int n) const { return t < ib ? t : t < id1 ? t + n - id1 : t - id1 + ib; }
-    int offset(int i, int n) const { return i < ib ? i : i < ib + n - id1 ? i - ib + id1 : i - n + id1; }
-  };
-  int indexOf(const View& v, int x) const {
-    int t = pos_[x] - pos_[s_];
-    if (t < 0) t += n_;
-    return v.index(t, n_);
+  // --- the path s_ ... e as forward runs of the tour: a node's path index from its position, and back ---
+  int indexOf(const Path& p, int x) const {
+    const int q = pos_[x];
+    for (int r = 0; r < p.runs; ++r) {
+      int t = q - p.lo[r];
+      if (t < 0) t += n_;
+      if (t < p.len[r]) return p.first[r] + t;
+    }
+    OMNITOPO_INVARIANT("ATSP-8", false);  // every node lies on the path
+    return -1;
   }
-  int nodeAt(const View& v, int idx) const {
-    int q = pos_[s_] + v.offset(idx, n_);
+  int nodeAt(const Path& p, int idx) const {
+    int r = 0;
+    while (idx >= p.first[r] + p.len[r]) ++r;
+    const int q = p.lo[r] + idx - p.first[r];
     return tour_[q >= n_ ? q - n_ : q];
   }
   /// Appends path indices [from, to) of p to out.
@@ -214,16 +232,15 @@ class Search {
     int ib, id1, d;
   };
 
-  /// LK chain: the path s_ ... e (gain g = removed - added so far; `first` the step that made it, or none)
-  /// is extended by one step: a new arc e -> b splits it into s_..b- and a cycle b..e; removing d -> d+ on
-  /// that cycle and adding b- -> d+ gives the path s_..b- d+..e b..d. Closing with d -> s_ ends the move.
-  /// Applies the first improving closed move (first found: greedier choices measured worse), else tries the
-  /// kBreadth open first steps of largest gain one step deeper (two steps: a sequential 5-opt move).
-  bool extend(int e, Cost g, const Step* first) {
-    Step keep[kBreadth];
+  /// LK chain: the path p = s_ ... e (gain g = removed - added so far, `depth` steps made) is extended by one
+  /// step: a new arc e -> b splits it into s_..b- and a cycle b..e; removing d -> d+ on that cycle and adding
+  /// b- -> d+ gives the path s_..b- d+..e b..d. Closing with d -> s_ ends the move. Applies the first improving
+  /// closed move (first found: greedier choices measured worse), else tries the open steps of largest gain
+  /// one step deeper, as many as the neighbourhood's breadth at this depth.
+  bool extend(const Path& p, int e, Cost g, int depth) {
+    Step keep[kMaxBreadth];
     int kept = 0;
-    const int breadth = first == nullptr ? kBreadth : 0;
-    const View v = first == nullptr ? View{n_, n_} : View{first->ib, first->id1};
+    const int breadth = depth + 1 >= nb_.steps ? 0 : nb_.breadth[depth == 0 ? 0 : 1];
     Cost best_close = 0;
     Step close{};
     const int s = s_;
@@ -258,20 +275,20 @@ class Search {
       if (!located) {
         for (int cd = 0; cd < k_; ++cd) {
           const int d = in_s[cd].node;
-          id_s[cd] = d == s ? -1 : indexOf(v, d);
-          d1_s[cd] = id_s[cd] >= 0 && id_s[cd] < n_ - 1 ? nodeAt(v, id_s[cd] + 1) : -1;
+          id_s[cd] = d == s ? -1 : indexOf(p, d);
+          d1_s[cd] = id_s[cd] >= 0 && id_s[cd] < n_ - 1 ? nodeAt(p, id_s[cd] + 1) : -1;
         }
         located = true;
       }
-      const int ib = indexOf(v, b);
-      const int b0 = nodeAt(v, ib - 1);
+      const int ib = indexOf(p, b);
+      const int b0 = nodeAt(p, ib - 1);
       const Cost g2 = g1 + arc(b0, b);
       const Candidate* out_b0 = &out_[static_cast<std::size_t>(b0) * k_];
       for (int cd = 0; cd < k_ && best_close == 0; ++cd) {  // new arc b- -> d+ a candidate of b-
         const int d1 = out_b0[cd].node;
-        const int id1 = d1 == s ? 0 : indexOf(v, d1);
+        const int id1 = d1 == s ? 0 : indexOf(p, d1);
         if (id1 <= ib) continue;
-        consider(g2 - out_b0[cd].cost, ib, nodeAt(v, id1 - 1), d1, id1);
+        consider(g2 - out_b0[cd].cost, ib, nodeAt(p, id1 - 1), d1, id1);
       }
       for (int cd = 0; cd < k_ && best_close == 0; ++cd) {  // closing arc d -> s a candidate of s
         const int id = id_s[cd];
@@ -280,14 +297,11 @@ class Search {
       }
     }
     if (best_close > 0) {
-      Path p;
-      p.append(pos_[s], n_);
-      if (first != nullptr) p = stepped(p, first->ib, first->id1);
       apply(stepped(p, close.ib, close.id1), best_close);
       return true;
     }
     for (int k = 0; k < kept; ++k)
-      if (extend(keep[k].d, keep[k].gain, &keep[k])) return true;
+      if (extend(stepped(p, keep[k].ib, keep[k].id1), keep[k].d, keep[k].gain, depth + 1)) return true;
     return false;
   }
 
@@ -370,7 +384,9 @@ class Search {
   /// One improving move that removes the arc a -> succ(a): the reversal-free chain first, then 2-opt.
   bool improveFrom(int a) {
     s_ = succ(a);
-    if (extend(a, arc(a, s_), nullptr)) return true;
+    Path p;
+    p.append(pos_[s_], n_);
+    if (extend(p, a, arc(a, s_), 0)) return true;
     return twoOpt(a);
   }
 
@@ -403,6 +419,7 @@ class Search {
   }
 
   const detail::WorkMatrix& w_;
+  Neighbourhood nb_ = kShallow;
   int n_;
   int k_ = 0;
   int s_ = 0;  // start of the path the current chain works on
@@ -424,22 +441,27 @@ class Search {
 
 Guarantees localSearchGuarantees() { return {.exact = false, .anytime = true}; }
 
+std::size_t exactBoundMaxN() { return kExactBoundMaxN; }
+
 // Up to 12 nodes: 8n kicks (random costs, 200 instances per n in 5..12: 4n missed the optimum on 6, by up
-// to 12%); solve() takes Held-Karp there, 10x faster still, so these kicks buy quality for direct calls only.
-// Above, 20n is only a cap: the stall rule ends the search first (TSPLIB, seeds 1-100: 150-200 kicks).
+// to 12%); up to exactBoundMaxN() the search stops as soon as it meets Held-Karp's optimum. Above, 50n is
+// only a cap: the stall rule ends the search first.
 std::uint64_t defaultKicks(std::size_t n) {
   const auto k = static_cast<std::uint64_t>(n);
-  return n <= 12 ? 8 * k : 20 * k;
+  return n <= 12 ? 8 * k : 50 * k;
 }
 
-// TSPLIB, seeds 1-100, kicks-to-optimum: the longest run of kicks without a better tour on the way to the
-// optimum is under 120 in 90% of the runs on every instance; a kick changes O(1) arcs, so larger tours
-// need proportionally more.
-std::uint64_t stallKicks(std::size_t n) { return std::max<std::uint64_t>(120, static_cast<std::uint64_t>(n)); }
+// TSPLIB tuning set (seeds 1-40, kicks to reach the optimum with restarts every restartKicks): the slowest
+// runs needed 450 (ft53) and 800 (p43) kicks; a kick changes O(1) arcs, so larger tours need more.
+std::uint64_t stallKicks(std::size_t n) { return std::max<std::uint64_t>(360, 3 * static_cast<std::uint64_t>(n)); }
 
 namespace detail {
 
 namespace {
+
+// A walk restarts after this many kicks without a better tour, kicking one double bridge more every third
+// of that: 60 kicks, as tuned on TSPLIB (twice that took 1.3x the work to reach the optima, no restarts 2.3x).
+std::uint64_t restartKicks(std::size_t n) { return std::max<std::uint64_t>(60, static_cast<std::uint64_t>(n) / 2); }
 
 // Starting tours: greedy over the candidate arcs, arc order perturbed by up to 5% per seed and restart.
 constexpr int kStartNoisePermille = 50;
@@ -478,6 +500,8 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
     for (std::size_t j = 0; j < w.n; ++j) wt.w[j * w.n + i] = w(i, j);
   Search forward(w);
   Search backward(wt, forward);
+  forward.setNeighbourhood(kShallow);
+  backward.setNeighbourhood(kDeep);
   const std::vector<Arc> arcs = forward.candidateArcs();
   Rng kick_rng(options.seed ^ 0x5DEECE66DULL);
   Rng start_rng(options.seed ^ kStartSalt);
@@ -499,9 +523,13 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
   std::vector<int> best = walk;
   Cost best_cost = walk_cost;
   const bool own_budget = options.max_kicks == 0;
-  const std::uint64_t limit = own_budget ? defaultKicks(w.n) : options.max_kicks;
+  // With a time budget the search restarts until it is spent: only the clock, the bound or the target stop it.
+  const bool timed = own_budget && hasTimeBudget(options);
+  const std::uint64_t limit =
+      timed ? std::numeric_limits<std::uint64_t>::max() : own_budget ? defaultKicks(w.n) : options.max_kicks;
+  const Cost target = std::max(lower_bound, options.target_cost);
   const std::uint64_t stall = stallKicks(w.n);
-  const std::uint64_t restart_after = stall / 2, escalate_every = stall / 6;
+  const std::uint64_t restart_after = restartKicks(w.n), escalate_every = restart_after / 3;
   std::uint64_t walk_improved = 0, best_improved = 0;  // kick counts at the last improvement
   auto keepIfBest = [&] {
     if (walk_cost >= best_cost) return;
@@ -509,13 +537,13 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
     best_cost = walk_cost;
     best_improved = *kicks;
   };
-  while (best_cost > lower_bound) {
+  while (best_cost > target) {
     const bool walk_stalled = *kicks - walk_improved >= restart_after;
-    if (*kicks >= limit || (own_budget && walk_stalled && *kicks - best_improved >= stall)) {
+    if (*kicks >= limit || (own_budget && !timed && walk_stalled && *kicks - best_improved >= stall)) {
       *stop = StopReason::KickLimit;
       break;
     }
-    if ((*kicks & 7U) == 0 && outOfTime(options, t0)) {
+    if (outOfTime(options, t0)) {
       *stop = StopReason::TimeLimit;
       break;
     }
@@ -557,7 +585,15 @@ Result<Solution> solveLocalSearch(const CostMatrix& c, const Mode& mode, const O
   for (std::size_t i = 0; i < w.n; ++i) forbidden[i * w.n + i] = 1;
   detail::Assignment ap;
   Cost lb = 0;
-  if (w.n > 1 && detail::solveAssignment(w, forbidden, ap)) lb = ap.value;
+  if (w.n <= kExactBoundMaxN) {
+    // Held-Karp's optimum is the bound: the search stops (proven) as soon as it meets it, where the
+    // assignment bound, rarely tight, would let it spend its whole budget on an optimal tour.
+    const auto hk = solveHeldKarp(c, mode, options);
+    OMNITOPO_ENSURES("ATSP-6", hk.ok());
+    lb = w.cycleCost(hk.value().order);
+  } else if (detail::solveAssignment(w, forbidden, ap)) {
+    lb = ap.value;
+  }
   Cost cost = 0;
   std::uint64_t kicks = 0;
   StopReason stop = StopReason::Completed;

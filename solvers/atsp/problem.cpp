@@ -114,6 +114,7 @@ Solution finishSolution(const CostMatrix& c, const Mode& mode, const WorkMatrix&
 
 double clockNow(const Options& o) { return o.now_s ? o.now_s() : 0.0; }
 double elapsed(const Options& o, double t0) { return o.now_s ? std::max(0.0, o.now_s() - t0) : 0.0; }
+bool hasTimeBudget(const Options& o) { return o.now_s && std::isfinite(o.time_limit_s); }
 bool outOfTime(const Options& o, double t0) {
   return o.now_s && std::isfinite(o.time_limit_s) && o.now_s() - t0 >= o.time_limit_s;
 }

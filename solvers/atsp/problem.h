@@ -35,8 +35,12 @@ struct Options {
   double time_limit_s = std::numeric_limits<double>::infinity();
   /// Branch-and-bound: most search nodes expanded before it stops with a gap. Must be >= 1.
   std::uint64_t node_limit = 200'000;
-  /// Local search: kicks (double-bridge perturbations); 0 chooses from n (see local_search.h).
+  /// Local search: kicks (double-bridge perturbations); 0 chooses from n, or with a time budget (now_s and
+  /// a finite time_limit_s) restarts until the budget is spent (see local_search.h).
   std::uint64_t max_kicks = 0;
+  /// Local search: stop as soon as a tour costs at most this (a known optimum, as LKH's OPTIMUM; benchmarks
+  /// measure the time to reach it). Negative: no target.
+  Cost target_cost = -1;
   /// Seed of the local search's generator: same input and seed give the same answer.
   std::uint64_t seed = 1;
   /// Held-Karp refuses tables bigger than this, before allocating (bytes).

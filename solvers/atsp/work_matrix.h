@@ -34,5 +34,7 @@ double elapsed(const Options& o, double t0);
 double clockNow(const Options& o);
 /// True when a clock is injected and the budget since t0 is used up.
 bool outOfTime(const Options& o, double t0);
+/// True when a clock is injected and the time budget is finite.
+bool hasTimeBudget(const Options& o);
 
 }  // namespace omnitopo::atsp::detail
