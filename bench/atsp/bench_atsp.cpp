@@ -1,189 +1,240 @@
-// bench_atsp: for every file in data/tsplib, n, optimum, exact (time, proven or gap) and heuristic
-// (optimum hits, worst gap, median wall and CPU time over seeds 1-5; hits and worst gap over seeds 1-20); then random
-// instances (heuristic and solve() median times). Prints markdown tables; asserts nothing. Usage: bench_atsp
-// [--exact-time-limit SECONDS (default 10)]
+// bench_atsp: the ATSP solvers on the TSPLIB instances of data/tsplib and on seeded generated families, each
+// split into a tuning set (what the heuristic's constants were chosen on) and a held-out set (never used to
+// choose anything), reported separately. Per instance: n, the optimum (published, or proven by the exact
+// solver), the exact solver's result, and the heuristic (1) with its default budget, deterministic per seed,
+// and (2) with the time budget of the goals (0.1 ms for n <= 10, 20 ms for n <= 70, 60 ms above) and the
+// optimum as its target, which gives the time it took to reach it. Gaps are listed per seed. Times are this
+// thread's CPU time (the injected clock of the budgeted runs is the same clock), steadier than wall time on a
+// loaded machine. Prints markdown tables; asserts nothing.
+// Usage: bench_atsp [--exact-time-limit SECONDS (10)] [--seeds N (5)]
+#include <time.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
-#include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "omnitopo/app/tsplib/tsplib.h"
+#include "omnitopo/solvers/atsp/families.h"
 #include "omnitopo/solvers/atsp/solve.h"
 
 using namespace omnitopo;
 
 namespace {
 
-double nowS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+/// This thread's CPU time in seconds (monotonic; unaffected by other processes on the machine).
+double cpuS() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-/// Wall time of one call in ms (the solver's own time_s includes the same work).
-template <class F>
-double timeMs(F&& f) {
-  const double t0 = nowS();
-  f();
-  return (nowS() - t0) * 1e3;
-}
+/// The goals' time budget for n nodes, seconds.
+double goalBudgetS(std::size_t n) { return n <= 10 ? 1e-4 : n <= 70 ? 0.020 : 0.060; }
 
-/// Process CPU time in ms: on the shared build machine (load 7-8 on 2 cores) wall time is 2x or more of it
-/// and varies run to run; CPU time is the steadier figure to compare versions by.
-double cpuMs() { return 1e3 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+struct TsplibCase {
+  const char* name;
+  atsp::Cost optimum;  // published with TSPLIB
+  bool held_out;
+};
 
-atsp::CostMatrix randomMatrix(std::size_t n, std::uint64_t seed) {
-  std::vector<atsp::Cost> v(n * n);
-  std::uint64_t s = seed * 0x9E3779B97F4A7C15ULL + 1;
-  for (auto& c : v) {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    c = static_cast<atsp::Cost>((s >> 33) % 1000);
+// The tuning set is what the local search's constants were measured on (the shared eight, and p43); the
+// held-out instances were only ever run to produce this table.
+constexpr TsplibCase kTsplib[] = {
+    {"br17", 39, false},       {"ftv33", 1286, false}, {"ftv38", 1530, false}, {"p43", 5620, false},
+    {"ftv47", 1776, false},    {"ft53", 6905, false},  {"ftv55", 1608, false}, {"ftv64", 1839, false},
+    {"kro124p", 36230, false}, {"ftv35", 1473, true},  {"ftv44", 1613, true},  {"ft70", 38673, true},
+    {"ftv70", 1950, true},     {"ftv170", 2755, true},
+};
+
+struct GeneratedCase {
+  atsp::Family family;
+  std::size_t n;
+};
+
+// Sizes where the exact solver proves the optimum within seconds (the assignment bound is weak on plane and
+// road distances, so those stay small). Tuning seeds 1-3, held-out seeds 101-103.
+constexpr GeneratedCase kGenerated[] = {
+    {atsp::Family::Uniform, 30},  {atsp::Family::Uniform, 60},       {atsp::Family::Uniform, 100},
+    {atsp::Family::Uniform, 170}, {atsp::Family::NearSymmetric, 16}, {atsp::Family::NearSymmetric, 24},
+    {atsp::Family::Road, 24},     {atsp::Family::Road, 30},
+};
+constexpr std::uint64_t kTuningSeeds[] = {1, 2, 3};
+constexpr std::uint64_t kHeldOutSeeds[] = {101, 102, 103};
+
+std::string gapList(const std::vector<double>& gaps) {
+  std::string s;
+  char buf[32];
+  for (std::size_t k = 0; k < gaps.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%s%.2f", k ? " / " : "", gaps[k]);
+    s += buf;
   }
-  return atsp::CostMatrix::fromRowMajor(n, std::move(v)).value();
+  return s;
+}
+
+double gapPct(atsp::Cost cost, atsp::Cost opt) {
+  return opt > 0 ? 100.0 * static_cast<double>(cost - opt) / static_cast<double>(opt) : cost == opt ? 0.0 : 1e9;
+}
+
+/// One row: the heuristic's default runs and budgeted runs (seeds 1..seeds) on m against `opt`.
+void heuristicColumns(const atsp::CostMatrix& m, atsp::Cost opt, int seeds) {
+  std::vector<double> gaps, ms, bgaps, bms;
+  int hits = 0, bhits = 0;
+  const double budget = goalBudgetS(m.size());
+  for (int seed = 1; seed <= seeds; ++seed) {
+    atsp::Options o;
+    o.seed = static_cast<std::uint64_t>(seed);
+    const double c0 = cpuS();
+    const auto h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), o);
+    ms.push_back((cpuS() - c0) * 1e3);
+    gaps.push_back(gapPct(h.value().cost, opt));
+    hits += h.value().cost == opt ? 1 : 0;
+    o.now_s = cpuS;
+    o.time_limit_s = budget;
+    o.target_cost = opt;
+    const auto b = atsp::solveLocalSearch(m, atsp::Mode::closed(0), o);
+    bms.push_back(b.value().time_s * 1e3);
+    bgaps.push_back(gapPct(b.value().cost, opt));
+    bhits += b.value().cost == opt ? 1 : 0;
+  }
+  std::printf(" %d/%d | %s | %.2f | %g | %d/%d | %s | %.2f | %.2f |", hits, seeds, gapList(gaps).c_str(), median(ms),
+              budget * 1e3, bhits, seeds, gapList(bgaps).c_str(), median(bms),
+              *std::max_element(bms.begin(), bms.end()));
+}
+
+std::string exactResult(const Result<atsp::Solution>& ex) {
+  if (!ex) return ex.error().describe();
+  if (ex.value().proven_optimal) return "proven " + std::to_string(ex.value().cost);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%lld, bound %lld, gap %.2f%%", static_cast<long long>(ex.value().cost),
+                static_cast<long long>(ex.value().lower_bound), atsp::gapPercent(ex.value()));
+  return buf;
+}
+
+void tableHeader(const char* first) {
+  std::printf(
+      "| %s | n | optimum | exact result | exact ms | default hits | default gap %% per seed | default median ms | "
+      "budget ms | budgeted hits | budgeted gap %% per seed | median ms to optimum or budget | max ms |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      first);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   double exact_limit_s = 10.0;
-  CLI::App app{"bench_atsp: the ATSP solvers on data/tsplib and on random instances"};
+  int seeds = 5;
+  CLI::App app{"bench_atsp: the ATSP solvers on data/tsplib and on generated families, tuning and held-out"};
   app.add_option("--exact-time-limit", exact_limit_s, "exact solver's time limit per instance, seconds")
       ->check(CLI::PositiveNumber);
+  app.add_option("--seeds", seeds, "heuristic seeds 1..N per instance")->check(CLI::Range(1, 100));
   CLI11_PARSE(app, argc, argv);
-  const std::map<std::string, atsp::Cost> optimum{{"br17", 39},   {"ftv33", 1286}, {"ftv38", 1530}, {"ftv47", 1776},
-                                                  {"ft53", 6905}, {"ftv55", 1608}, {"ftv64", 1839}, {"kro124p", 36230}};
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(OMNITOPO_DATA_DIR) + "/tsplib"))
-    if (e.path().extension() == ".atsp") files.push_back(e.path());
-  std::sort(files.begin(), files.end(), [&](const auto& a, const auto& b) {  // by size, as TSPLIB lists them
-    const auto sa = std::filesystem::file_size(a), sb = std::filesystem::file_size(b);
-    return sa != sb ? sa < sb : a < b;
-  });
+  atsp::Options eo;
+  eo.now_s = cpuS;
+  eo.time_limit_s = exact_limit_s;
+  eo.node_limit = std::numeric_limits<std::uint64_t>::max();
+  eo.memory_limit_bytes = std::size_t{1} << 30;
   std::printf(
-      "exact: time limit %.0f s per instance (steady_clock); heuristic: default options, seeds 1-5 (times, hits, "
-      "gaps) and 1-20 (the last two columns)\n\n",
-      exact_limit_s);
-  std::printf(
-      "| instance | n | optimum | exact solver | exact time (ms) | exact result | heuristic hits | "
-      "heuristic worst gap %% | heuristic median gap %% | heuristic median time (ms) | heuristic median CPU (ms) | "
-      "hits seeds 1-20 | worst gap %% seeds 1-20 |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const auto& path : files) {
-    const auto inst = tsplib::load(path.string());
-    if (!inst) {
-      std::printf("| %s | load error: %s |\n", path.filename().c_str(), inst.error().describe().c_str());
-      continue;
+      "heuristic: seeds 1-%d; default = no clock, kick budget (deterministic per seed); budgeted = the goal's\n"
+      "time budget with the optimum as target. Exact: time limit %.0f s. Times: thread CPU ms.\n\n",
+      seeds, exact_limit_s);
+  for (const bool held_out : {false, true}) {
+    std::printf("TSPLIB, %s set\n\n", held_out ? "HELD-OUT" : "tuning");
+    tableHeader("instance");
+    for (const TsplibCase& k : kTsplib) {
+      if (k.held_out != held_out) continue;
+      const auto inst = tsplib::load(std::string(OMNITOPO_DATA_DIR) + "/tsplib/" + k.name + ".atsp");
+      if (!inst) {
+        std::printf("| %s | load error: %s |\n", k.name, inst.error().describe().c_str());
+        continue;
+      }
+      const auto& m = inst.value().matrix;
+      const double c0 = cpuS();
+      const auto ex = atsp::solveExact(m, atsp::Mode::closed(0), eo);
+      const double ex_ms = (cpuS() - c0) * 1e3;
+      std::printf("| %s | %zu | %lld | %s | %.1f |", k.name, m.size(), static_cast<long long>(k.optimum),
+                  exactResult(ex).c_str(), ex_ms);
+      heuristicColumns(m, k.optimum, seeds);
+      std::printf("\n");
     }
-    const auto& m = inst.value().matrix;
-    const auto it = optimum.find(inst.value().name);
-    const atsp::Cost opt = it == optimum.end() ? -1 : it->second;
-    atsp::Options eo;
-    eo.now_s = nowS;
-    eo.time_limit_s = exact_limit_s;
-    eo.node_limit = std::numeric_limits<std::uint64_t>::max();
-    Result<atsp::Solution> ex = Error{"not run", ""};
-    const double ex_ms = timeMs([&] { ex = atsp::solveExact(m, atsp::Mode::closed(0), eo); });
-    std::string ex_result;
-    if (!ex) {
-      ex_result = ex.error().describe();
-    } else if (ex.value().proven_optimal) {
-      ex_result = "proven " + std::to_string(ex.value().cost);
-    } else {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "%lld, bound %lld, gap %.2f%% (%s)", static_cast<long long>(ex.value().cost),
-                    static_cast<long long>(ex.value().lower_bound), atsp::gapPercent(ex.value()),
-                    ex.value().stop == atsp::StopReason::TimeLimit ? "time limit" : "node limit");
-      ex_result = buf;
-    }
-    std::vector<double> times, cpu, gaps;
-    int hits = 0, hits20 = 0;
-    double worst20 = 0.0;
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-      atsp::Options ho;
-      ho.seed = seed;
-      Result<atsp::Solution> h = Error{"not run", ""};
-      const double c0 = cpuMs();
-      const double ms = timeMs([&] { h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), ho); });
-      const double cpu_ms = cpuMs() - c0;
-      const double gap = 100.0 * static_cast<double>(h.value().cost - opt) / static_cast<double>(opt);
-      hits20 += h.value().cost == opt ? 1 : 0;
-      worst20 = std::max(worst20, gap);
-      if (seed > 5) continue;  // times, hits and gaps of the first columns stay over seeds 1-5
-      times.push_back(ms);
-      cpu.push_back(cpu_ms);
-      gaps.push_back(gap);
-      hits += h.value().cost == opt ? 1 : 0;
-    }
-    std::printf("| %s | %zu | %lld | %s | %.1f | %s | %d/5 | %.2f | %.2f | %.2f | %.2f | %d/20 | %.2f |\n",
-                inst.value().name.c_str(), m.size(), static_cast<long long>(opt), ex ? ex.value().solver.c_str() : "-",
-                ex_ms, ex_result.c_str(), hits, *std::max_element(gaps.begin(), gaps.end()), median(gaps),
-                median(times), median(cpu), hits20, worst20);
+    std::printf("\n");
+  }
+  for (const bool held_out : {false, true}) {
+    std::printf("generated families, %s seeds (%s); optimum proven by the exact solver\n\n",
+                held_out ? "HELD-OUT" : "tuning", held_out ? "101-103" : "1-3");
+    tableHeader("family, seed");
+    const std::vector<std::uint64_t> set_seeds =
+        held_out ? std::vector<std::uint64_t>(std::begin(kHeldOutSeeds), std::end(kHeldOutSeeds))
+                 : std::vector<std::uint64_t>(std::begin(kTuningSeeds), std::end(kTuningSeeds));
+    for (const GeneratedCase& g : kGenerated)
+      for (const std::uint64_t seed : set_seeds) {
+        const atsp::CostMatrix m = atsp::generateInstance(g.family, g.n, seed);
+        const double c0 = cpuS();
+        const auto ex = atsp::solveExact(m, atsp::Mode::closed(0), eo);
+        const double ex_ms = (cpuS() - c0) * 1e3;
+        std::printf("| %s, %llu | %zu | %s | %s | %.1f |", std::string(atsp::familyName(g.family)).c_str(),
+                    static_cast<unsigned long long>(seed), g.n,
+                    ex && ex.value().proven_optimal ? std::to_string(ex.value().cost).c_str() : "-",
+                    exactResult(ex).c_str(), ex_ms);
+        if (ex && ex.value().proven_optimal) heuristicColumns(m, ex.value().cost, seeds);
+        std::printf("\n");
+      }
+    std::printf("\n");
   }
 
   std::printf(
-      "\nrandom asymmetric instances, costs uniform in [0, 1000), 5 instances/seeds each, closed tour and\n"
-      "open path from node 0 (the planner's case); times are medians in ms\n\n");
-  std::printf(
-      "| n | heuristic closed | heuristic open | solve() open | solve() solver | solve() proven | "
-      "heuristic gap to solve() %% (worst) |\n|---|---|---|---|---|---|---|\n");
-  for (std::size_t n : {8, 10, 12, 20, 50, 100}) {
-    std::vector<double> hc, ho, so;
-    int proven = 0;
-    double worst_gap = 0.0;
-    std::string solver;
-    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-      const auto m = randomMatrix(n, seed);
+      "small uniform instances (the frontier case; goal 0.1 ms for n <= 10): default heuristic against\n"
+      "Held-Karp, 20 instances each, held-out seeds 201-220; times are medians in CPU ms\n\n"
+      "| n | heuristic hits | heuristic proven | heuristic median ms | heuristic max ms | Held-Karp median ms |\n"
+      "|---|---|---|---|---|---|\n");
+  for (std::size_t n : {5, 8, 10, 12}) {
+    std::vector<double> th, te;
+    int hits = 0, proven = 0;
+    for (std::uint64_t seed = 201; seed <= 220; ++seed) {
+      const auto m = atsp::generateInstance(atsp::Family::Uniform, n, seed);
       atsp::Options o;
       o.seed = seed;
-      Result<atsp::Solution> a = Error{"", ""}, b = Error{"", ""}, c = Error{"", ""};
-      hc.push_back(timeMs([&] { a = atsp::solveLocalSearch(m, atsp::Mode::closed(0), o); }));
-      ho.push_back(timeMs([&] { b = atsp::solveLocalSearch(m, atsp::Mode::openFrom(0), o); }));
-      atsp::Options so_opt = o;
-      so_opt.now_s = nowS;
-      so_opt.time_limit_s = 0.05;  // the planner's budget
-      so.push_back(timeMs([&] { c = atsp::solve(m, atsp::Mode::openFrom(0), so_opt); }));
+      double c0 = cpuS();
+      const auto h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), o);
+      th.push_back((cpuS() - c0) * 1e3);
+      c0 = cpuS();
+      const auto e = atsp::solveHeldKarp(m, atsp::Mode::closed(0), o);
+      te.push_back((cpuS() - c0) * 1e3);
+      hits += h.value().cost == e.value().cost ? 1 : 0;
+      proven += h.value().proven_optimal ? 1 : 0;
+    }
+    std::printf("| %zu | %d/20 | %d/20 | %.4f | %.4f | %.4f |\n", n, hits, proven, median(th),
+                *std::max_element(th.begin(), th.end()), median(te));
+  }
+
+  std::printf(
+      "\nsolve() (the planner's call) on open paths from node 0 with its 50 ms budget, uniform instances,\n"
+      "seeds 301-305; times are medians in CPU ms\n\n"
+      "| n | solve() median ms | solver | proven |\n|---|---|---|---|\n");
+  for (std::size_t n : {8, 12, 20, 50, 100}) {
+    std::vector<double> so;
+    int proven = 0;
+    std::string solver;
+    for (std::uint64_t seed = 301; seed <= 305; ++seed) {
+      const auto m = atsp::generateInstance(atsp::Family::Uniform, n, seed);
+      atsp::Options o;
+      o.seed = seed;
+      o.now_s = cpuS;
+      o.time_limit_s = 0.05;
+      const double c0 = cpuS();
+      const auto c = atsp::solve(m, atsp::Mode::openFrom(0), o);
+      so.push_back((cpuS() - c0) * 1e3);
       solver = c.value().solver;
       proven += c.value().proven_optimal ? 1 : 0;
-      if (c.value().cost > 0)
-        worst_gap = std::max(worst_gap, 100.0 * static_cast<double>(b.value().cost - c.value().cost) /
-                                            static_cast<double>(c.value().cost));
     }
-    std::printf("| %zu | %.3f | %.3f | %.3f | %s | %d/5 | %.2f |\n", n, median(hc), median(ho), median(so),
-                solver.c_str(), proven, worst_gap);
-  }
-
-  std::printf(
-      "\nsmall random instances (the frontier case), closed tour: heuristic against Held-Karp's optimum,\n"
-      "20 instances each (instance seed = heuristic seed); times are medians in ms\n\n");
-  std::printf(
-      "| n | heuristic hits | heuristic worst gap %% | heuristic mean gap %% | heuristic median time | "
-      "Held-Karp median time |\n|---|---|---|---|---|---|\n");
-  for (std::size_t n : {8, 10, 12}) {
-    std::vector<double> th, te;
-    int hits = 0;
-    double worst = 0.0, sum = 0.0;
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-      const auto m = randomMatrix(n, seed + 100);
-      atsp::Options o;
-      o.seed = seed;
-      Result<atsp::Solution> h = Error{"", ""}, e = Error{"", ""};
-      th.push_back(timeMs([&] { h = atsp::solveLocalSearch(m, atsp::Mode::closed(0), o); }));
-      te.push_back(timeMs([&] { e = atsp::solveHeldKarp(m, atsp::Mode::closed(0), o); }));
-      const double gap = e.value().cost > 0 ? 100.0 * static_cast<double>(h.value().cost - e.value().cost) /
-                                                  static_cast<double>(e.value().cost)
-                                            : 0.0;
-      hits += h.value().cost == e.value().cost ? 1 : 0;
-      worst = std::max(worst, gap);
-      sum += gap;
-    }
-    std::printf("| %zu | %d/20 | %.2f | %.2f | %.3f | %.3f |\n", n, hits, worst, sum / 20.0, median(th), median(te));
+    std::printf("| %zu | %.3f | %s | %d/5 |\n", n, median(so), solver.c_str(), proven);
   }
   return 0;
 }

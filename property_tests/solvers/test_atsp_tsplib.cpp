@@ -80,5 +80,20 @@ TEST(AtspTsplib, heuristicReachesThePublishedOptimumOnFourOfFiveSeeds) {
   }
 }
 
+// spec: ATSP-9 ATSP-4
+TEST(AtspTsplib, restartsFindTheOptimumWithinAFixedKickBudget) {
+  // 1000 kicks reach the optimum on every seed of these; the same walk without restarts (only harder kicks
+  // while it stalls) missed on p43 5 of 10 seeds, ftv38 2, ftv64 1 (seen).
+  for (const Known k : {Known{"p43", 5620}, Known{"ftv38", 1530}, Known{"ftv64", 1839}}) {
+    const CostMatrix c = loadInstance(k.name);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      Options o;
+      o.seed = seed;
+      o.max_kicks = 1000;
+      EXPECT_EQ(solveLocalSearch(c, Mode::closed(0), o).value().cost, k.optimum) << k.name << " seed " << seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace omnitopo::atsp

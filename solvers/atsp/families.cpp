@@ -114,12 +114,9 @@ std::vector<Family> allFamilies() { return {Family::Uniform, Family::NearSymmetr
 
 std::string_view familyName(Family f) {
   switch (f) {
-    case Family::Uniform:
-      return "uniform";
-    case Family::NearSymmetric:
-      return "near-symmetric";
-    case Family::Road:
-      return "road";
+    case Family::Uniform: return "uniform";
+    case Family::NearSymmetric: return "near-symmetric";
+    case Family::Road: return "road";
   }
   return "?";
 }
@@ -141,8 +138,7 @@ CostMatrix generateInstance(Family family, std::size_t n, std::uint64_t seed) {
         }
       break;
     }
-    case Family::Road:
-      return road(n, rng);
+    case Family::Road: return road(n, rng);
   }
   return CostMatrix::fromRowMajor(n, std::move(c)).value();
 }

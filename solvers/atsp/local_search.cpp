@@ -525,8 +525,9 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
   const bool own_budget = options.max_kicks == 0;
   // With a time budget the search restarts until it is spent: only the clock, the bound or the target stop it.
   const bool timed = own_budget && hasTimeBudget(options);
-  const std::uint64_t limit =
-      timed ? std::numeric_limits<std::uint64_t>::max() : own_budget ? defaultKicks(w.n) : options.max_kicks;
+  const std::uint64_t limit = timed        ? std::numeric_limits<std::uint64_t>::max()
+                              : own_budget ? defaultKicks(w.n)
+                                           : options.max_kicks;
   const Cost target = std::max(lower_bound, options.target_cost);
   const std::uint64_t stall = stallKicks(w.n);
   const std::uint64_t restart_after = restartKicks(w.n), escalate_every = restart_after / 3;
@@ -570,6 +571,7 @@ std::vector<std::size_t> iteratedLocalSearch(const WorkMatrix& w, const Options&
     keepIfBest();
   }
   OMNITOPO_ENSURES("ATSP-9", *kicks <= limit);
+  OMNITOPO_ENSURES("ATSP-9", !timed || *stop != StopReason::KickLimit);
   *cost = best_cost;
   return {best.begin(), best.end()};
 }
