@@ -2,7 +2,8 @@
 """Spec traceability: every clause in spec/*.md has a contract in code naming it and a test tagged with it.
 
 Prints the matrix clause -> contracts (file:line) -> tests, and exits 1 when a clause has no contract, no test,
-a `Contract:` predicate that appears nowhere in the sources, or when a test names a clause that does not exist.
+a `Contract:` line whose predicate does not appear in the file that line names (`pred` in path/file.cpp), or
+when a test names a clause that does not exist.
 """
 import pathlib
 import re
@@ -10,7 +11,8 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CLAUSE = re.compile(r"^## ([A-Z]+-\d+):\s*(.+)$")
-CONTRACT_LINE = re.compile(r"^- Contract: `([^`]+)`")
+CONTRACT_LINE = re.compile(r"^- Contract: ((?:`[^`]+`(?:, )?)+)(?: in (\S+))?")
+PREDICATE = re.compile(r"`([^`]+)`")
 MACRO = re.compile(r'OMNITOPO_(?:EXPECTS|ENSURES|INVARIANT)\(\s*"([A-Z]+-\d+)"')
 TAG = re.compile(r"^\s*//\s*spec:\s*(.+)$")
 TEST_NAME = re.compile(r"(?:RC_GTEST_PROP|TEST|TEST_F|TEST_P|TYPED_TEST)\(\s*(\w+)\s*,\s*(\w+)")
@@ -29,10 +31,11 @@ def clauses():
                 if m.group(1) in out:
                     sys.exit(f"{md.name}:{n}: clause {m.group(1)} defined twice")
                 current = m.group(1)
-                out[current] = {"title": m.group(2), "file": md.name, "predicate": None}
+                out[current] = {"title": m.group(2), "file": md.name, "predicate": None, "source": None}
             m = CONTRACT_LINE.match(line)
             if m and current:
-                out[current]["predicate"] = m.group(1)
+                out[current]["predicate"] = PREDICATE.findall(m.group(1))
+                out[current]["source"] = m.group(2).rstrip(".") if m.group(2) else None
     return out
 
 
@@ -47,10 +50,8 @@ def main():
     spec = clauses()
     contracts = {k: [] for k in spec}
     unknown = []
-    text_of_sources = ""
     for p in sources():
         text = p.read_text(encoding="utf-8", errors="replace")
-        text_of_sources += text
         for n, line in enumerate(text.splitlines(), 1):
             for cid in MACRO.findall(line):
                 where = f"{p.relative_to(ROOT)}:{n}"
@@ -78,12 +79,18 @@ def main():
     failures = list(unknown)
     print(f"{'clause':10} {'contracts':>9} {'tests':>5}  title")
     for cid, c in spec.items():
-        pred = c["predicate"]
-        pred_name = pred.split("::")[-1] if pred else None
+        pred, source = c["predicate"], c["source"]
         if not pred:
             failures.append(f"{cid}: no 'Contract:' line in spec/{c['file']}")
-        elif not re.search(r"\b" + re.escape(pred_name) + r"\b", text_of_sources):
-            failures.append(f"{cid}: predicate {pred} appears nowhere in the sources")
+        elif not source:
+            failures.append(f"{cid}: the 'Contract:' line in spec/{c['file']} names no file (`predicate` in path/file)")
+        elif not (ROOT / source).is_file():
+            failures.append(f"{cid}: the file {source} named by its 'Contract:' line does not exist")
+        else:
+            text = (ROOT / source).read_text(encoding="utf-8", errors="replace")
+            for one in pred:
+                if not re.search(r"\b" + re.escape(one.split("::")[-1]) + r"\b", text):
+                    failures.append(f"{cid}: predicate {one} does not appear in {source}, the file its clause names")
         if not contracts[cid]:
             failures.append(f"{cid}: no contract macro names it")
         if not tests[cid]:
