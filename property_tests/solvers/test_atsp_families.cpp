@@ -66,8 +66,8 @@ struct Corpus {
 // Sizes where the exact solver proves the optimum in well under a second even in checked builds. A search that
 // stops after a tenth of its stall budget misses 10 of 56 (seeds 1-8; seen). Uniform costs at n = 60 are
 // beyond it (1-2 % above the optimum on two of four seeds): bench_atsp reports them.
-constexpr Corpus kCorpus[] = {{Family::Uniform, 40}, {Family::Uniform, 50}, {Family::NearSymmetric, 16},
-                              {Family::Road, 18},    {Family::Road, 24}};
+constexpr Corpus kCorpus[] = {
+    {Family::Uniform, 40}, {Family::Uniform, 50}, {Family::NearSymmetric, 16}, {Family::Road, 18}, {Family::Road, 24}};
 
 // spec: ATSP-4 ATSP-9
 TEST(AtspFamilies, localSearchReachesTheProvenOptimumOnEveryCorpusInstance) {
@@ -118,7 +118,7 @@ TEST(AtspFamilies, theTargetCostStopsTheSearchAsSoonAsATourMeetsIt) {
   const auto h = solveLocalSearch(c, Mode::closed(0), o);
   ASSERT_TRUE(h.ok());
   EXPECT_EQ(h.value().cost, e.value().cost);
-  EXPECT_LT(h.value().nodes, 100000U);  // stopped at the target, not on the kick limit
+  EXPECT_LT(h.value().nodes, 100000U);       // stopped at the target, not on the kick limit
   o.target_cost = e.value().cost + 1000000;  // any tour meets it: no kick at all
   EXPECT_EQ(solveLocalSearch(c, Mode::closed(0), o).value().nodes, 0U);
 }

@@ -587,15 +587,14 @@ Result<Solution> solveLocalSearch(const CostMatrix& c, const Mode& mode, const O
   for (std::size_t i = 0; i < w.n; ++i) forbidden[i * w.n + i] = 1;
   detail::Assignment ap;
   Cost lb = 0;
-  if (w.n <= kExactBoundMaxN) {
-    // Held-Karp's optimum is the bound: the search stops (proven) as soon as it meets it, where the
-    // assignment bound, rarely tight, would let it spend its whole budget on an optimal tour.
-    const auto hk = solveHeldKarp(c, mode, options);
-    OMNITOPO_ENSURES("ATSP-6", hk.ok());
+  // Up to kExactBoundMaxN Held-Karp's optimum is the bound: the search stops (proven) as soon as it meets it,
+  // where the assignment bound, rarely tight, would let it spend its whole budget on an optimal tour. A memory
+  // limit too small for even that table leaves the assignment bound.
+  const auto hk = w.n <= kExactBoundMaxN ? solveHeldKarp(c, mode, options) : Result<Solution>(Error{"", ""});
+  if (hk.ok())
     lb = w.cycleCost(hk.value().order);
-  } else if (detail::solveAssignment(w, forbidden, ap)) {
+  else if (w.n > 1 && detail::solveAssignment(w, forbidden, ap))
     lb = ap.value;
-  }
   Cost cost = 0;
   std::uint64_t kicks = 0;
   StopReason stop = StopReason::Completed;
