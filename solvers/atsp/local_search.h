@@ -20,10 +20,10 @@ namespace omnitopo::atsp {
 /// Local search's guarantees: heuristic, anytime (a time/kick limit returns its best tour).
 Guarantees localSearchGuarantees();
 
-/// Most kicks when options.max_kicks == 0: 8n for n <= 12, 20n above (ATSP-9).
+/// Most kicks when options.max_kicks == 0 and no time budget: 8n for n <= 12, 50n above (ATSP-9).
 std::uint64_t defaultKicks(std::size_t n);
 /// With options.max_kicks == 0 and no time budget the search also stops after this many kicks in a row
-/// without a better tour: max(120, n) (ATSP-9).
+/// without a better tour: max(360, 3n) (ATSP-9).
 std::uint64_t stallKicks(std::size_t n);
 
 /// Largest n whose lower bound is Held-Karp's optimum rather than the assignment bound (10).
