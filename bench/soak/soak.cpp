@@ -1,0 +1,108 @@
+// Soak (issue 18): the default `omnitopo explore` planner run again and again in one process on the same world
+// and seed until at least --iterations planning iterations have run. Every run is the same run (determinism),
+// so any drift between the first and the last is the process's: memory kept (peak and current RSS after each
+// run) and time per iteration (median of each run). Prints both at the start and the end and their ratio;
+// asserts nothing (figures, not timed tests).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "omnitopo/app/bench/method_run.h"
+#include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/planner/explorer.h"
+
+namespace {
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// A field of /proc/self/status in kB (VmRSS: resident now, VmHWM: peak resident).
+long procStatusKb(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string key = std::string(field) + ":";
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0) return std::stol(line.substr(key.size()));
+  return -1;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+struct RunFigures {
+  std::size_t iterations = 0;
+  double median_ms = 0.0, coverage = 0.0;
+  long rss_kb = 0, peak_kb = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace omnitopo;
+  CLI::App app{"soak: the default planner run repeatedly in one process; memory and time per iteration, first vs last"};
+  std::string world = "tunnel";
+  std::uint64_t seed = 1;
+  std::size_t target_iterations = 100000;
+  app.add_option("--world", world, "built-in world, gen:... or a world YAML")->capture_default_str();
+  app.add_option("--seed", seed, "seed of every run")->capture_default_str();
+  app.add_option("--iterations", target_iterations, "run until at least this many planning iterations")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<RunFigures> runs;
+  std::size_t total = 0;
+  const double t0 = steadySeconds();
+  while (total < target_iterations) {
+    explore::RunConfig rc = explore::defaultRunConfig();
+    rc.setSeed(seed);
+    auto scored = bench::buildScoredWorld(bench::WorldSpec{world}, seed, rc);
+    if (!scored.ok()) {
+      std::fprintf(stderr, "soak: %s\n", scored.error().describe().c_str());
+      return 1;
+    }
+    bench::ScoredWorld& s = *scored.value();
+    planner::ExplorerConfig ex = rc.explorer;
+    ex.graph.bounds = Box{s.world.bounds.min, s.world.bounds.max};
+    auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);
+    if (!explorer.ok()) {
+      std::fprintf(stderr, "soak: %s\n", explorer.error().describe().c_str());
+      return 1;
+    }
+    planner::Explorer& policy = explorer.value();
+    auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
+    auto rec = explore::simulate(s.world, *s.gt, *s.tracker, policy, rc, counts);
+    if (!rec.ok()) {
+      std::fprintf(stderr, "soak: %s\n", rec.error().describe().c_str());
+      return 1;
+    }
+    std::vector<double> ms;
+    ms.reserve(rec.value().timings.size());
+    for (const planner::IterationTiming& t : rec.value().timings) ms.push_back(t.total_ms);
+    RunFigures f{rec.value().iterations, median(ms), rec.value().coverage, procStatusKb("VmRSS"),
+                 procStatusKb("VmHWM")};
+    runs.push_back(f);
+    total += f.iterations;
+    std::printf("soak: run %zu: %zu iterations (total %zu), median %.4f ms, coverage %.2f %%, RSS %ld kB, peak %ld kB\n",
+                runs.size(), f.iterations, total, f.median_ms, 100.0 * f.coverage, f.rss_kb, f.peak_kb);
+    std::fflush(stdout);
+  }
+  const RunFigures& a = runs.front();
+  const RunFigures& b = runs.back();
+  std::printf("soak: %s seed %llu, %zu runs, %zu planning iterations in %.0f s wall\n", world.c_str(),
+              static_cast<unsigned long long>(seed), runs.size(), total, steadySeconds() - t0);
+  std::printf("soak: RSS after the first run %ld kB, after the last %ld kB (last / first %.3f); peak %ld -> %ld kB\n",
+              a.rss_kb, b.rss_kb, static_cast<double>(b.rss_kb) / static_cast<double>(a.rss_kb), a.peak_kb, b.peak_kb);
+  std::printf("soak: median iteration first run %.4f ms, last run %.4f ms (last / first %.3f)\n", a.median_ms,
+              b.median_ms, b.median_ms / a.median_ms);
+  return 0;
+}
