@@ -9,6 +9,7 @@
 // many odometry messages (stamped just before the sim clock's origin) once the node has subscribed and before
 // the clock runs, as a driver or a bag may: the node must not take them as measured long ago.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -197,6 +198,7 @@ int main(int argc, char** argv) {
   std::size_t odometry = 0, clouds = 0;
   std::string end = "time out";
   const ros::WallTime wall_start = ros::WallTime::now();
+  const auto pace_start = std::chrono::steady_clock::now();
   double t = 0.0;
   double end_at = std::numeric_limits<double>::infinity();
   bool injected = false, odometry_on = true, clouds_on = true;
@@ -262,9 +264,11 @@ int main(int argc, char** argv) {
     } else if (bad_frame) {
       cloud_pub.publish(omnitopo::harness::ros1::cloudOf(sim.capture(t), clk.clock, "camera"));
     }
-    // Pace: sim time runs rate_factor times faster than the wall clock.
-    const ros::WallTime due = wall_start + ros::WallDuration((t + dt) / rate_factor);
-    if (due > ros::WallTime::now()) (due - ros::WallTime::now()).sleep();
+    // Pace: sim time runs rate_factor times faster than the wall clock. On the steady clock, whose sleep_until
+    // returns at once for a time already past: a ros::WallDuration that turned negative between a check and its
+    // sleep() slept for ~2^32 s (its seconds go to nanosleep as unsigned) and through SIGINT, a hang CI met.
+    std::this_thread::sleep_until(pace_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                   std::chrono::duration<double>((t + dt) / rate_factor)));
     {
       std::lock_guard<std::mutex> lock(inbox.m);
       if (inbox.have_setpoint) sim.setSetpoint(inbox.p, inbox.v);

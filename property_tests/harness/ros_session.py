@@ -48,6 +48,8 @@ class Session:
         self.env.update({"ROS_MASTER_URI": f"http://127.0.0.1:{self.port}", "ROS_IP": "127.0.0.1",
                          "ROS_HOSTNAME": "127.0.0.1", "ROS_HOME": work, "ROS_LOG_DIR": os.path.join(work, "log"),
                          "PYTHONPATH": ""})
+        # rosconsole buffers stdout into a file; line by line, a node killed after a hang still leaves its log.
+        self.env["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"
         # Debian's Python: the first python3 on PATH may lack the ROS modules roscore needs.
         self.env["PATH"] = "/usr/bin:/bin:" + self.env.get("PATH", "")
         self.started = []  # (process, name, log file)
