@@ -92,8 +92,9 @@ int main(int argc, char** argv) {
                  procStatusKb("VmHWM")};
     runs.push_back(f);
     total += f.iterations;
-    std::printf("soak: run %zu: %zu iterations (total %zu), median %.4f ms, coverage %.2f %%, RSS %ld kB, peak %ld kB\n",
-                runs.size(), f.iterations, total, f.median_ms, 100.0 * f.coverage, f.rss_kb, f.peak_kb);
+    std::printf(
+        "soak: run %zu: %zu iterations (total %zu), median %.4f ms, coverage %.2f %%, RSS %ld kB, peak %ld kB\n",
+        runs.size(), f.iterations, total, f.median_ms, 100.0 * f.coverage, f.rss_kb, f.peak_kb);
     std::fflush(stdout);
   }
   const RunFigures& a = runs.front();
