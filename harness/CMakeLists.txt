@@ -2,6 +2,7 @@
 # implementation, the ROS node another), and what a real vehicle's data needs before the planner sees it: pairing
 # clouds with odometry, point-cloud decoding, setpoints and the watchdogs. No ROS here: harness/ros adapts it.
 add_library(omnitopo_harness STATIC
+  clock.cpp
   cloud_decoding.cpp
   edge_config.cpp
   exploration_loop.cpp

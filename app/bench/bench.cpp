@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "omnitopo/app/bench/bench_tables.h"
+#include "omnitopo/harness/clock.h"
 
 namespace omnitopo::bench {
 
@@ -45,8 +45,6 @@ struct Job {
   bool simulator_only = false;
   MethodRun run;
 };
-
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -213,7 +211,7 @@ Status runBench(const BenchOptions& o) {
   std::map<std::string, long> sim_rss;
   std::map<pid_t, std::pair<std::size_t, double>> running;  // pid -> job, start time
   std::size_t next = 0, done = 0;
-  const double t_start = now();
+  const double t_start = harness::steadySeconds();
   while (done < jobs.size()) {
     while (next < jobs.size() && static_cast<int>(running.size()) < std::max(1, o.jobs)) {
       std::fflush(stdout);
@@ -221,7 +219,7 @@ Status runBench(const BenchOptions& o) {
       const pid_t pid = fork();
       if (pid < 0) return Error{"fork failed", "bench"};
       if (pid == 0) childMain(jobs[next]);
-      running[pid] = {next++, now()};
+      running[pid] = {next++, harness::steadySeconds()};
     }
     int status = 0;
     rusage ru{};
@@ -230,34 +228,34 @@ Status runBench(const BenchOptions& o) {
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const Job& job = jobs[it->second.first];
-    RunOutcome out = collect(job, status, ru, now() - it->second.second);
+    RunOutcome out = collect(job, status, ru, harness::steadySeconds() - it->second.second);
     running.erase(it);
     ++done;
     if (job.simulator_only) {
       if (out.ok) sim_rss[job.scenario] = out.peak_rss_kb;
       std::fprintf(stderr, "[%zu/%zu %4.0f s] %s simulator only: peak RSS %.1f MB%s\n", done, jobs.size(),
-                   now() - t_start, job.scenario.c_str(), static_cast<double>(out.peak_rss_kb) / 1024.0,
-                   out.ok ? "" : (" FAILED: " + out.error).c_str());
+                   harness::steadySeconds() - t_start, job.scenario.c_str(),
+                   static_cast<double>(out.peak_rss_kb) / 1024.0, out.ok ? "" : (" FAILED: " + out.error).c_str());
       continue;
     }
     if (out.ok)
       std::fprintf(stderr,
                    "[%zu/%zu %4.0f s] %s %s s%llu: %s, coverage %.1f%%, sim %.0f s, %.3f ms median, %.0f s wall\n",
-                   done, jobs.size(), now() - t_start, job.scenario.c_str(), job.run.method.c_str(),
+                   done, jobs.size(), harness::steadySeconds() - t_start, job.scenario.c_str(), job.run.method.c_str(),
                    static_cast<unsigned long long>(job.run.seed),
                    out.report["finished"].get<bool>() ? "finished" : "not finished",
                    100.0 * out.report["coverage"].get<double>(), out.report["sim_time_s"].get<double>(),
                    out.report["timing_ms"]["total"]["median"].get<double>(), out.wall_s);
     else
-      std::fprintf(stderr, "[%zu/%zu %4.0f s] %s %s s%llu FAILED: %s\n", done, jobs.size(), now() - t_start,
-                   job.scenario.c_str(), job.run.method.c_str(), static_cast<unsigned long long>(job.run.seed),
-                   out.error.c_str());
+      std::fprintf(stderr, "[%zu/%zu %4.0f s] %s %s s%llu FAILED: %s\n", done, jobs.size(),
+                   harness::steadySeconds() - t_start, job.scenario.c_str(), job.run.method.c_str(),
+                   static_cast<unsigned long long>(job.run.seed), out.error.c_str());
     outcomes.push_back(std::move(out));
     // Written after every run, so that a bench cut short leaves the tables of what it finished.
     if (Status s = writeOutputs(o, jobs, outcomes, sim_rss, done == jobs.size()); !s) return s;
   }
-  std::fprintf(stderr, "bench: %zu runs in %.0f s -> %s/bench.md, bench.json\n", outcomes.size(), now() - t_start,
-               o.out_dir.c_str());
+  std::fprintf(stderr, "bench: %zu runs in %.0f s -> %s/bench.md, bench.json\n", outcomes.size(),
+               harness::steadySeconds() - t_start, o.out_dir.c_str());
   return Ok{};
 }
 

@@ -1,22 +1,18 @@
 #include "omnitopo/app/bench/method_run.h"
 
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
 
 #include "omnitopo/app/bench/dense_report.h"
 #include "omnitopo/app/explore/run_report.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/sim/builtin_worlds.h"
 #include "omnitopo/sim/world_source.h"
 
 namespace omnitopo::bench {
 
 namespace {
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 Result<std::unique_ptr<ScoredWorld>> simulator(const MethodRun& run, explore::RunConfig& rc) {
   rc.setSeed(run.seed);
   if (Status s = rc.validate(); !s) return s.error();
@@ -73,6 +69,19 @@ Result<std::size_t> buildSimulatorOnly(const MethodRun& run) {
   return s.value()->gt->cellCount();
 }
 
+Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const explore::ProgressFn& progress) {
+  planner::ExplorerConfig ex = rc.explorer;
+  ex.graph.bounds = Box{s.world.bounds.min, s.world.bounds.max};
+  auto created = planner::Explorer::create(ex, rc.vehicle, harness::steadySeconds);
+  if (!created.ok()) return created.error();
+  auto explorer = std::make_unique<planner::Explorer>(std::move(created).value());
+  const planner::Explorer& policy = *explorer;
+  auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
+  auto rec = explore::simulate(s.world, *s.gt, *s.tracker, *explorer, rc, counts, progress);
+  if (!rec.ok()) return rec.error();
+  return TopoFlight{std::move(explorer), std::move(rec).value()};
+}
+
 Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn& progress) {
   if (run.method != "topo" && run.method != "dense")
     return Error{"unknown method '" + run.method + "' (known: dense, topo)", "method"};
@@ -85,19 +94,15 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
   const Box bounds{world.bounds.min, world.bounds.max};
   nlohmann::json report;
   if (run.method == "topo") {
-    planner::ExplorerConfig ex = rc.explorer;
-    ex.graph.bounds = bounds;
-    auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);
-    if (!explorer.ok()) return explorer.error();
-    planner::Explorer& policy = explorer.value();
-    auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
-    auto rec = explore::simulate(world, gt, tracker, policy, rc, counts, progress);
-    if (!rec.ok()) return rec.error();
-    report = explore::topoReport(world.name, run.seed, rec.value(), policy);
-    if (Status s = explore::writeRunFiles(run.out_dir, report, rec.value(), world, gt, tracker, policy); !s)
-      return s.error();
+    auto flight = flyTopo(*simulated.value(), rc, progress);
+    if (!flight.ok()) return flight.error();
+    const planner::Explorer& policy = *flight.value().explorer;
+    const explore::RunRecord& rec = flight.value().record;
+    report = explore::topoReport(world.name, run.seed, rec, policy);
+    if (Status s = explore::writeRunFiles(run.out_dir, report, rec, world, gt, tracker, policy); !s) return s.error();
   } else {
-    auto explorer = dense::DenseExplorer::create(rc.dense, bounds, layoutOf(rc.sensor), rc.vehicle, steadySeconds);
+    auto explorer =
+        dense::DenseExplorer::create(rc.dense, bounds, layoutOf(rc.sensor), rc.vehicle, harness::steadySeconds);
     if (!explorer.ok()) return explorer.error();
     dense::DenseExplorer& policy = explorer.value();
     auto counts = [&] { return std::make_pair(policy.targets().size(), policy.stats().last_clusters); };

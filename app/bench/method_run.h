@@ -11,6 +11,7 @@
 
 #include "omnitopo/app/explore/run_config.h"
 #include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/planner/explorer.h"
 #include "omnitopo/sim/world.h"
 
 namespace omnitopo::bench {
@@ -35,6 +36,17 @@ struct ScoredWorld {
 /// The scored world of a spec: buildWorld, its ground truth, the start clear of the vehicle, the reachable set.
 Result<std::unique_ptr<ScoredWorld>> buildScoredWorld(const WorldSpec& spec, std::uint64_t seed,
                                                       const explore::RunConfig& rc);
+
+/// A flight of the topological explorer: the explorer as it ended (its graph and statistics) and the record.
+struct TopoFlight {
+  std::unique_ptr<planner::Explorer> explorer;
+  explore::RunRecord record;
+};
+
+/// Flies the topological explorer of rc (rc.explorer within the world's bounds, rc.vehicle's limits, timed on
+/// the steady clock) over s until it finishes, collides or the time runs out: what `omnitopo explore` flies by
+/// default. rc is used as given (seeded and validated by the caller).
+Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const explore::ProgressFn& progress = {});
 
 /// Everything one run needs.
 struct MethodRun {

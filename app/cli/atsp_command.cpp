@@ -1,6 +1,5 @@
 #include "omnitopo/app/cli/atsp_command.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "omnitopo/app/tsplib/tsplib.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/solvers/atsp/solve.h"
 
 namespace omnitopo::cli {
@@ -32,9 +32,7 @@ void runAtsp(const AtspArgs& args) {
   options.time_limit_s = args.time_limit_s;
   options.node_limit = args.node_limit;
   // The application owns the clock: monotonic seconds, handed to the pure solver.
-  options.now_s = [] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-  };
+  options.now_s = harness::steadySeconds;
   const auto mode = atsp::Mode::closed(0);
   const auto& m = inst.value().matrix;
   Result<atsp::Solution> r = Error{"no solver", "--solver"};

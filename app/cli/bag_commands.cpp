@@ -1,6 +1,5 @@
 #include "omnitopo/app/cli/bag_commands.h"
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -8,6 +7,7 @@
 #include "omnitopo/app/cli/data_dir.h"
 #include "omnitopo/app/explore/run_report.h"
 #include "omnitopo/core/descriptor.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/harness/ros/bag_files.h"
 #include "omnitopo/sim/sensor.h"
 #include "omnitopo/sim/world_source.h"
@@ -15,11 +15,6 @@
 namespace omnitopo::cli {
 
 namespace {
-
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 [[noreturn]] void fail(const char* cmd, const std::string& what) {
   std::fprintf(stderr, "omnitopo %s: %s\n", cmd, what.c_str());
   std::exit(1);
@@ -99,7 +94,7 @@ void runReplay(ReplayOptions o) {
   }
   auto source = harness::BagFrames::open(o.bag, o.edge);
   if (!source.ok()) fail("replay", source.error().describe());
-  auto explorer = planner::Explorer::create(ex, cfg.vehicle, steadySeconds);
+  auto explorer = planner::Explorer::create(ex, cfg.vehicle, harness::steadySeconds);
   if (!explorer.ok()) fail("replay", explorer.error().describe());
   planner::Explorer& policy = explorer.value();
   explore::RunRecord rec;
@@ -175,7 +170,7 @@ Result<nlohmann::json> runExploreToBag(const bench::MethodRun& run, const std::s
   bench::ScoredWorld& w = *scored.value();
   planner::ExplorerConfig ex = rc.explorer;
   ex.graph.bounds = Box{w.world.bounds.min, w.world.bounds.max};
-  auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);
+  auto explorer = planner::Explorer::create(ex, rc.vehicle, harness::steadySeconds);
   if (!explorer.ok()) return explorer.error();
   planner::Explorer& policy = explorer.value();
   auto bag = harness::BagWriter::create(bag_path, rc.sensor.periodS(), 50.0, sceneOf(policy));

@@ -1,18 +1,11 @@
 #include "omnitopo/app/ros/node_planner.h"
 
-#include <chrono>
-
 #include "omnitopo/app/explore/run_config.h"
 #include "omnitopo/core/descriptor.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/planner/explorer.h"
 
 namespace omnitopo::app_ros {
-
-namespace {
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
 
 Result<NodePlanner> makeNodePlanner(const PlannerParams& p) {
   auto rc = p.config_file.empty() ? Result<explore::RunConfig>(explore::defaultRunConfig())
@@ -32,7 +25,7 @@ Result<NodePlanner> makeNodePlanner(const PlannerParams& p) {
       return Error{"must be below bounds_max on every axis", "bounds_min"};
     ex.graph.bounds = Box{*p.bounds_min, *p.bounds_max};
   }
-  auto created = planner::Explorer::create(ex, cfg.vehicle, steadySeconds);
+  auto created = planner::Explorer::create(ex, cfg.vehicle, harness::steadySeconds);
   if (!created.ok()) return created.error();
   auto explorer = std::make_shared<planner::Explorer>(std::move(created).value());
   NodePlanner out;

@@ -4,7 +4,6 @@
 // run) and time per iteration (median of each run). Prints both at the start and the end and their ratio;
 // asserts nothing (figures, not timed tests).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -14,14 +13,10 @@
 
 #include "omnitopo/app/bench/method_run.h"
 #include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/planner/explorer.h"
 
 namespace {
-
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 // A field of /proc/self/status in kB (VmRSS: resident now, VmHWM: peak resident).
 long procStatusKb(const char* field) {
   std::ifstream in("/proc/self/status");
@@ -61,7 +56,7 @@ int main(int argc, char** argv) {
 
   std::vector<RunFigures> runs;
   std::size_t total = 0;
-  const double t0 = steadySeconds();
+  const double t0 = harness::steadySeconds();
   while (total < target_iterations) {
     explore::RunConfig rc = explore::defaultRunConfig();
     rc.setSeed(seed);
@@ -70,26 +65,16 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "soak: %s\n", scored.error().describe().c_str());
       return 1;
     }
-    bench::ScoredWorld& s = *scored.value();
-    planner::ExplorerConfig ex = rc.explorer;
-    ex.graph.bounds = Box{s.world.bounds.min, s.world.bounds.max};
-    auto explorer = planner::Explorer::create(ex, rc.vehicle, steadySeconds);
-    if (!explorer.ok()) {
-      std::fprintf(stderr, "soak: %s\n", explorer.error().describe().c_str());
+    auto flight = bench::flyTopo(*scored.value(), rc);
+    if (!flight.ok()) {
+      std::fprintf(stderr, "soak: %s\n", flight.error().describe().c_str());
       return 1;
     }
-    planner::Explorer& policy = explorer.value();
-    auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
-    auto rec = explore::simulate(s.world, *s.gt, *s.tracker, policy, rc, counts);
-    if (!rec.ok()) {
-      std::fprintf(stderr, "soak: %s\n", rec.error().describe().c_str());
-      return 1;
-    }
+    const explore::RunRecord& rec = flight.value().record;
     std::vector<double> ms;
-    ms.reserve(rec.value().timings.size());
-    for (const planner::IterationTiming& t : rec.value().timings) ms.push_back(t.total_ms);
-    RunFigures f{rec.value().iterations, median(ms), rec.value().coverage, procStatusKb("VmRSS"),
-                 procStatusKb("VmHWM")};
+    ms.reserve(rec.timings.size());
+    for (const planner::IterationTiming& t : rec.timings) ms.push_back(t.total_ms);
+    RunFigures f{rec.iterations, median(ms), rec.coverage, procStatusKb("VmRSS"), procStatusKb("VmHWM")};
     runs.push_back(f);
     total += f.iterations;
     std::printf(
@@ -100,7 +85,7 @@ int main(int argc, char** argv) {
   const RunFigures& a = runs.front();
   const RunFigures& b = runs.back();
   std::printf("soak: %s seed %llu, %zu runs, %zu planning iterations in %.0f s wall\n", world.c_str(),
-              static_cast<unsigned long long>(seed), runs.size(), total, steadySeconds() - t0);
+              static_cast<unsigned long long>(seed), runs.size(), total, harness::steadySeconds() - t0);
   std::printf("soak: RSS after the first run %ld kB, after the last %ld kB (last / first %.3f); peak %ld -> %ld kB\n",
               a.rss_kb, b.rss_kb, static_cast<double>(b.rss_kb) / static_cast<double>(a.rss_kb), a.peak_kb, b.peak_kb);
   std::printf("soak: median iteration first run %.4f ms, last run %.4f ms (last / first %.3f)\n", a.median_ms,

@@ -1,4 +1,5 @@
 #include "omnitopo/harness/ros/ros_edge.h"
+#include "omnitopo/harness/clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,10 +12,6 @@
 #include <visualization_msgs/MarkerArray.h>
 
 namespace omnitopo::harness::ros1 {
-
-double wallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 RosEdge::RosEdge(ros::NodeHandle& nh, ros::NodeHandle& pnh, const EdgeConfig& cfg, StatusFn status, SceneFn scene)
     : cfg_(cfg),
@@ -90,12 +87,12 @@ void RosEdge::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 void RosEdge::onCloud2(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-  const double receipt = wallSeconds();
+  const double receipt = harness::steadySeconds();
   onCloud(msg->header, decodeCloud(viewOf(*msg)), receipt);
 }
 
 void RosEdge::onCloud1(const sensor_msgs::PointCloud::ConstPtr& msg) {
-  const double receipt = wallSeconds();
+  const double receipt = harness::steadySeconds();
   onCloud(msg->header, decodeCloud1(*msg), receipt);
 }
 
@@ -184,7 +181,7 @@ SinkVerdict RosEdge::send(const Frame& frame, const planner::Step& step) {
     std::lock_guard<std::mutex> lock(mutex_);
     supervisor_.command(step.command.trajectory, step.command.replanned, step.command.finished);
     publishSetpoint(nowNode());
-    counters_.latency_ms.push_back(1e3 * (wallSeconds() - planned_receipt_wall_s_));
+    counters_.latency_ms.push_back(1e3 * (harness::steadySeconds() - planned_receipt_wall_s_));
     counters_.plan_ms.push_back(step.timing.total_ms);
     ++counters_.planned;
     planner_to_node = supervisor_.pausedTotal();

@@ -100,7 +100,4 @@ class RosEdge final : public FrameSource, public CommandSink {
   EdgeCounters counters_;
 };
 
-/// Monotonic wall seconds (latencies).
-double wallSeconds();
-
 }  // namespace omnitopo::harness::ros1

@@ -1,6 +1,5 @@
 // End-to-end runs on small worlds: sensor → explorer → vehicle, scored from ground truth (spec/planner.md).
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -8,14 +7,13 @@
 
 #include "omnitopo/app/explore/run_report.h"
 #include "omnitopo/app/explore/simulation.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/sim/builtin_worlds.h"
 #include "omnitopo/sim/world_yaml.h"
 
 using namespace omnitopo;
 
 namespace {
-
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 struct Outcome {
   explore::RunRecord rec;
@@ -53,7 +51,7 @@ Outcome runIn(const sim::World& world, explore::RunConfig cfg, int blind_frames 
   auto gt = sim::GroundTruth::build(world, cfg.ground_truth).value();
   sim::CoverageTracker tracker(gt, sim::computeReachable(gt, world.start, cfg.vehicle.radius).value());
   cfg.explorer.graph.bounds = Box{world.bounds.min, world.bounds.max};
-  planner::Explorer explorer = planner::Explorer::create(cfg.explorer, cfg.vehicle, now).value();
+  planner::Explorer explorer = planner::Explorer::create(cfg.explorer, cfg.vehicle, harness::steadySeconds).value();
   BlindWedge policy(explorer, 0.0, 12.0, blind_frames);
   auto counts = [&] { return std::make_pair(explorer.graph().waypointCount(), explorer.graph().frontierCount()); };
   auto rec = explore::simulate(world, gt, tracker, policy, cfg, counts);
@@ -159,7 +157,8 @@ TEST(ExploreEndToEnd, sameWorldConfigAndSeedGiveTheSameReport) {
 
 // spec: EXPL-5
 TEST(ExploreEndToEnd, badFramesAreRefused) {
-  planner::Explorer ex = planner::Explorer::create(planner::ExplorerConfig{}, planner::VehicleLimits{}, now).value();
+  planner::Explorer ex =
+      planner::Explorer::create(planner::ExplorerConfig{}, planner::VehicleLimits{}, harness::steadySeconds).value();
   Frame f;
   f.stamp_s = 1.0;
   f.T_W_B.translation() = Vec3(NAN, 0, 0);
@@ -180,7 +179,7 @@ TEST(ExploreEndToEnd, aTargetNeverReachedIsRemovedAfterMaxAttempts) {
   // The vehicle never moves (every frame comes from the start): each target's trajectory ends unreached,
   // each costs an attempt, and after max_attempts each is removed; the run then ends with no frontier.
   planner::ExplorerConfig cfg;
-  planner::Explorer ex = planner::Explorer::create(cfg, planner::VehicleLimits{}, now).value();
+  planner::Explorer ex = planner::Explorer::create(cfg, planner::VehicleLimits{}, harness::steadySeconds).value();
   Frame f;
   for (int k = 0; k < 720; ++k) {
     const double a = k * std::numbers::pi / 360;

@@ -3,20 +3,14 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-
 #include "omnitopo/app/explore/run_config.h"
 #include "omnitopo/app/explore/simulation.h"
 #include "omnitopo/baselines/dense/dense_explorer.h"
+#include "omnitopo/harness/clock.h"
 #include "omnitopo/sim/builtin_worlds.h"
 
 namespace omnitopo::dense {
 namespace {
-
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 struct CorridorRun {
   explore::RunRecord record;
   std::unique_ptr<DenseExplorer> explorer;
@@ -32,7 +26,8 @@ CorridorRun exploreCorridor(const sim::World& world, const sim::GroundTruth& gt,
   sim::CoverageTracker tracker(gt, std::move(reachable).value());
   SensorLayout layout;
   layout.range_noise_k = noise ? rc.sensor.range_noise_k : 0.0;
-  auto ex = DenseExplorer::create(rc.dense, Box{world.bounds.min, world.bounds.max}, layout, rc.vehicle, steadySeconds);
+  auto ex = DenseExplorer::create(rc.dense, Box{world.bounds.min, world.bounds.max}, layout, rc.vehicle,
+                                  harness::steadySeconds);
   EXPECT_TRUE(ex.ok()) << (ex.ok() ? "" : ex.error().describe());
   CorridorRun run;
   run.explorer = std::make_unique<DenseExplorer>(std::move(ex).value());
