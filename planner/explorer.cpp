@@ -2,8 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace omnitopo::planner {
+
+namespace {
+std::string formatPoint(const Vec3& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
+  return buf;
+}
+}  // namespace
 
 Explorer::Explorer(const ExplorerConfig& cfg, const VehicleLimits& limits, TopoGraph graph,
                    std::unique_ptr<Motion> motion, std::function<double()> clock)
@@ -245,11 +255,16 @@ Status Explorer::fly(const Frame& frame, const Descriptor& D, const BandDescript
 Result<Step> Explorer::step(const Frame& frame) {
   const double t_begin = clock_();
   if (!frame.T_W_B.matrix().allFinite()) return Error{"pose is not finite", "frame.T_W_B"};
+  if (cfg_.graph.bounds && !cfg_.graph.bounds->contains(frame.T_W_B.translation()))
+    return Error{"the vehicle at " + formatPoint(frame.T_W_B.translation()) + " is outside the flight bounds " +
+                     formatPoint(cfg_.graph.bounds->min) + " - " + formatPoint(cfg_.graph.bounds->max),
+                 "frame.T_W_B"};
   if (!std::isfinite(frame.stamp_s) || frame.stamp_s <= last_stamp_)
     return Error{"stamps must be finite and increase", "frame.stamp_s"};
   auto described = makeDescriptor(frame.points_B, frame.T_W_B.linear(), cfg_.graph.descriptor);
   if (!described.ok()) return described.error();
-  OMNITOPO_EXPECTS("EXPL-5", frame.stamp_s > last_stamp_);
+  OMNITOPO_EXPECTS("EXPL-5", frame.stamp_s > last_stamp_ &&
+                                 (!cfg_.graph.bounds || cfg_.graph.bounds->contains(frame.T_W_B.translation())));
   last_stamp_ = frame.stamp_s;
   ++stats_.iterations;
   const double t = frame.stamp_s;

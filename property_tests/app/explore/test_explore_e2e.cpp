@@ -174,6 +174,30 @@ TEST(ExploreEndToEnd, badFramesAreRefused) {
   EXPECT_EQ(ex.stats().iterations, 1u);
 }
 
+// spec: EXPL-5
+TEST(ExploreEndToEnd, aFrameOutsideTheFlightBoundsIsRefused) {
+  planner::ExplorerConfig cfg;
+  cfg.graph.bounds = Box{Vec3(-5, -5, -1), Vec3(5, 5, 2)};
+  for (const auto motion : {planner::LocalMotion::Optimised, planner::LocalMotion::Follower}) {
+    cfg.local_motion = motion;
+    planner::Explorer ex = planner::Explorer::create(cfg, planner::VehicleLimits{}, harness::steadySeconds).value();
+    Frame f;
+    f.stamp_s = 1.0;
+    f.T_W_B.translation() = Vec3(0, 5.2, 1);
+    auto refused = ex.step(f);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error().where, "frame.T_W_B");
+    EXPECT_NE(refused.error().message.find("outside the flight bounds"), std::string::npos) << refused.error().message;
+    EXPECT_EQ(ex.stats().iterations, 0u);
+    f.T_W_B.translation() = Vec3(0, 5, 1);  // on a face: inside
+    EXPECT_TRUE(ex.step(f).ok());
+    f.stamp_s = 2.0;
+    f.T_W_B.translation() = Vec3(0, 0, -1.5);
+    EXPECT_EQ(ex.step(f).error().where, "frame.T_W_B");
+    EXPECT_EQ(ex.stats().iterations, 1u);
+  }
+}
+
 // spec: EXPL-3
 TEST(ExploreEndToEnd, aTargetNeverReachedIsRemovedAfterMaxAttempts) {
   // The vehicle never moves (every frame comes from the start): each target's trajectory ends unreached,
