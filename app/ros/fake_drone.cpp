@@ -131,6 +131,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   omnitopo::app_ros::DroneSim& sim = *created.value();
+  // The world's bounds, for whoever starts the node: it flies them, as the in-process run does.
+  const omnitopo::Vec3 lo = sim.boundsMin(), hi = sim.boundsMax();
+  pnh.setParam("world_bounds_min", std::vector<double>{lo.x(), lo.y(), lo.z()});
+  pnh.setParam("world_bounds_max", std::vector<double>{hi.x(), hi.y(), hi.z()});
   const double max_sim_time = param<double>(pnh, "max_sim_time_s", sim.maxSimTimeS());
   if (!(rate_factor > 0.0)) {
     ROS_FATAL("fake_drone: ~rate_factor must be positive");

@@ -11,7 +11,7 @@ import subprocess
 import sys
 import tempfile
 
-from ros_session import Session, proc_figures, world_bounds
+from ros_session import Session, proc_figures
 
 
 def add_run_args(ap):
@@ -38,8 +38,8 @@ def fly(session, args, name, max_sim_time, drone_params=None, node_params=None):
                                         "tracking_lag_s": args.tracking_lag, "max_sim_time_s": max_sim_time,
                                         "result": result, "config": args.config, **(drone_params or {})})
     drone = session.start(name + "_drone", [args.drone])
-    # The node flies the world's bounds (as the in-process run does); the drone knows them from the world file.
-    bounds = world_bounds(args.world)
+    # The node flies the world's bounds (as the in-process run does); the drone has loaded the world and says them.
+    bounds = session.wait_params(["/fake_drone/world_bounds_min", "/fake_drone/world_bounds_max"], drone)
     session.set_params("/omnitopo_node/", {"autostart": True, "seed": args.seed, "bounds_min": bounds[0],
                                            "bounds_max": bounds[1], "planner_config": args.config,
                                            "odometry_timeout_s": args.odometry_timeout,

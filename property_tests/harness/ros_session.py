@@ -28,18 +28,6 @@ def proc_figures(pid):
     return cpu, rss
 
 
-def world_bounds(path):
-    """The bounds line of a world YAML, {min: [..], max: [..]}, as two lists."""
-    with open(path) as f:
-        for line in f:
-            if line.startswith("bounds:"):
-                text = line.split(":", 1)[1]
-                lo = text.split("min:")[1].split("]")[0].strip(" [")
-                hi = text.split("max:")[1].split("]")[0].strip(" [")
-                return [float(x) for x in lo.split(",")], [float(x) for x in hi.split(",")]
-    raise RuntimeError(f"{path}: no bounds line")
-
-
 class Session:
     def __init__(self, work):
         self.work = work
@@ -86,6 +74,19 @@ class Session:
         """roscpp reads lists only from the parameter server (not from _name:= arguments): every one goes there."""
         for key, value in params.items():
             self.master.setParam("/test", prefix + key, value)
+
+    def wait_params(self, names, proc, timeout=60.0):
+        """The values of parameters that proc sets, once all of them are set; an error if proc ends first."""
+        deadline = time.time() + timeout
+        while True:
+            got = [self.master.getParam("/test", n) for n in names]
+            if all(code == 1 for code, _, _ in got):
+                return [value for _, _, value in got]
+            if proc.poll() is not None:
+                raise RuntimeError(f"the process ended (exit {proc.returncode}) before it set {', '.join(names)}")
+            if time.time() > deadline:
+                raise RuntimeError(f"{', '.join(names)} not set within {timeout:.0f} s")
+            time.sleep(0.05)
 
     def clear_params(self, prefix):
         try:
