@@ -1,7 +1,10 @@
 #include "omnitopo/harness/exploration_loop.h"
 
 #include <algorithm>
+#include <optional>
 #include <string>
+
+#include "omnitopo/core/contract.h"
 
 namespace omnitopo::harness {
 
@@ -16,9 +19,18 @@ Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationP
   for (std::size_t frame_index = 0;; ++frame_index) {
     std::optional<Frame> frame = source.next();
     if (!frame) break;
-    auto step = policy.step(*frame);
-    if (!step.ok())
-      return Error{step.error().message, "frame " + std::to_string(frame_index) + ": " + step.error().where};
+    const std::string at = "frame " + std::to_string(frame_index);
+    std::optional<Result<planner::Step>> tried;
+    try {
+      tried.emplace(policy.step(*frame));
+    } catch (const ContractViolation& v) {
+      // Only under the report policy (a flight build): a bug in the planner, reported by its clause; nothing of
+      // this frame reached the sink, and the edge holds the vehicle as for any planner failure.
+      OMNITOPO_ENSURES("HARN-4", rec.iterations == frame_index && rec.timings.size() == frame_index);
+      return Error{v.what(), at + ": contract " + v.clause()};
+    }
+    const Result<planner::Step>& step = *tried;
+    if (!step.ok()) return Error{step.error().message, at + ": " + step.error().where};
     ++rec.iterations;
     rec.timings.push_back(step.value().timing);
     rec.peak_memory.graph = std::max(rec.peak_memory.graph, step.value().memory.graph);

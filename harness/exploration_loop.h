@@ -55,7 +55,8 @@ struct LoopRecord {
 };
 
 /// Runs the policy on the source's frames until it finishes, the source ends or the sink stops the loop. Error
-/// when the policy rejects a frame (its `where` names the frame's index in the loop).
+/// when the policy rejects a frame (its `where` names the frame's index in the loop), and in a build with the
+/// report contract policy when a contract fails inside the policy (HARN-4: `where` also names the clause).
 Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationPolicy& policy, CommandSink& sink);
 
 }  // namespace omnitopo::harness

@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
     auto loop = omnitopo::harness::runExplorationLoop(edge, *planner.value().policy, edge);
     if (!loop.ok()) edge.plannerFailed(loop.error().describe());
   } catch (const std::exception& e) {
-    // A contract violation in a flight build (OMNITOPO_CONTRACTS=report) or an allocation failure.
+    // An allocation failure, or a contract failing outside the policy's step in a flight build (inside it, the
+    // loop returns the violation as an Error, HARN-4).
     edge.plannerFailed(e.what());
   }
   // The setpoint timer goes on (a hold) until the node is shut down.

@@ -6,6 +6,15 @@ foreach(name supervisor odometry_buffer cloud_decoding exploration_loop)
   gtest_discover_tests(test_harness_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "RC_PARAMS=max_success=300")
 endforeach()
 
+# The report contract policy (flight builds), tested without a second build: contract.cpp compiled with the
+# report policy, linked ahead of omnitopo_core so that its contractFailed is the one the program uses.
+add_library(omnitopo_contract_report OBJECT ${PROJECT_SOURCE_DIR}/core/contract.cpp)
+target_compile_definitions(omnitopo_contract_report PRIVATE OMNITOPO_CONTRACTS_REPORT=1)
+target_link_libraries(omnitopo_contract_report PRIVATE omnitopo_core)
+add_executable(test_harness_flight_contracts test_flight_contracts.cpp $<TARGET_OBJECTS:omnitopo_contract_report>)
+target_link_libraries(test_harness_flight_contracts PRIVATE omnitopo_harness GTest::gtest_main)
+gtest_discover_tests(test_harness_flight_contracts DISCOVERY_TIMEOUT 60)
+
 # The ROS adapter and the tests over ROS, when it is built (OMNITOPO_ROS).
 if(NOT OMNITOPO_WITH_ROS)
   return()

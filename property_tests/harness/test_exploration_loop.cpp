@@ -4,47 +4,11 @@
 #include <gtest/gtest.h>
 
 #include "omnitopo/harness/exploration_loop.h"
+#include "property_tests/harness/scripted_loop.h"
 
 using namespace omnitopo;
 using namespace omnitopo::harness;
-
-namespace {
-
-struct Frames : FrameSource {
-  int left;
-  int given = 0;
-  explicit Frames(int n) : left(n) {}
-  std::optional<Frame> next() override {
-    if (left-- <= 0) return std::nullopt;
-    Frame f;
-    f.stamp_s = 0.1 * given++;
-    return f;
-  }
-};
-
-struct Scripted : planner::ExplorationPolicy {
-  int finish_at = -1, fail_at = -1, steps = 0;
-  Result<planner::Step> step(const Frame&) override {
-    const int i = steps++;
-    if (i == fail_at) return Error{"bad attitude", "frame.T_W_B"};
-    planner::Step s;
-    s.command.trajectory = planner::Trajectory::hold(Vec3::Zero(), 0.0);
-    s.command.finished = i == finish_at;
-    s.timing.total_ms = i;
-    s.memory.graph = static_cast<std::size_t>(10 * i);
-    return s;
-  }
-  std::string name() const override { return "scripted"; }
-};
-
-struct Sink : CommandSink {
-  int stop_at = -1, sent = 0;
-  SinkVerdict send(const Frame&, const planner::Step&) override {
-    return sent++ == stop_at ? SinkVerdict::Stop : SinkVerdict::Continue;
-  }
-};
-
-}  // namespace
+using namespace omnitopo::harness::test;
 
 TEST(ExplorationLoop, runsUntilTheSourceEnds) {
   Frames src(5);
