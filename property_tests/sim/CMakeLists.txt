@@ -4,6 +4,7 @@ add_executable(sim_tests
   coverage_test.cpp
   ground_truth_test.cpp
   map_readers_test.cpp
+  reachable_oracle_test.cpp
   sensor_test.cpp
   vehicle_test.cpp
   world_generator_test.cpp
