@@ -187,6 +187,34 @@ RC_GTEST_PROP(Frontier, clearancePlacementIsFreeReachableAndMerged, ()) {
 }
 
 // spec: FRONT-7
+RC_GTEST_PROP(Frontier, aWideFreeOpeningAlwaysGetsACandidate, ()) {
+  // Completeness, not only soundness: returns no nearer than 1.5 m and an opening of 40-120 degrees with no
+  // return at all. A point 1 m out on the opening's middle bearing is a witness (clearance >= 0.5 m from every
+  // return, a clear corridor), so the opening must yield a kept candidate; merging is off so that none is lost
+  // to a neighbour. A generator that drops every candidate passes the soundness properties above, not this one.
+  const int n = 90;  // 4 degree sectors
+  const int width = *rc::gen::inRange(10, 31);
+  const int left = *rc::gen::inRange(0, n);
+  std::vector<float> r(n);
+  for (int j = 0; j < n; ++j) r[j] = static_cast<float>(*rc::gen::inRange(150, 500)) * 0.01f;
+  for (int k = 0; k < width; ++k) r[(left + k) % n] = 5.0f;
+  const Descriptor D = fromVector(r);
+  const SectorGeometry g(n);
+  FrontierConfig cfg;
+  cfg.merge_distance = 0.0;
+  VisibilityConfig vis;
+  const double mid = (left + 0.5 * width) * 2 * std::numbers::pi / n;
+  const Eigen::Vector2d witness(std::cos(mid), std::sin(mid));
+  RC_PRE(obstacleClearance(D, g, witness.x(), witness.y()) >= cfg.clearance);
+  RC_PRE(sightLine(D, g, Vec3::Zero(), Vec3(witness.x(), witness.y(), 0), 0.6, vis) == Sight::Clear);
+  const auto out = frontierCandidates(D, g, Vec3(1, -2, 1), std::nullopt, 0.6, cfg, vis);
+  bool found = false;  // a kept candidate standing for (part of) the opening
+  for (const Candidate& c : out.candidates)
+    for (int k = 0; k < width && !found; ++k) found = intervalContains(c.interval, (left + k) % n, n);
+  RC_ASSERT(found);
+}
+
+// spec: FRONT-7
 TEST(Frontier, openingBesideAWallGetsACandidateWithClearance) {
   // A corridor 2 m wide along +x (walls at y = ±1), open ahead: the candidate must keep 0.4 m from both walls.
   const int n = 180;

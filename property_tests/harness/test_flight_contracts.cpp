@@ -35,7 +35,7 @@ TEST(FlightContracts, aViolationInThePolicyIsALoopErrorNamingFrameAndClause) {
     ASSERT_FALSE(r.ok()) << "violation at frame " << at;
     EXPECT_EQ(r.error().where, "frame " + std::to_string(at) + ": contract RESULT-1");
     EXPECT_NE(r.error().message.find("precondition RESULT-1 violated"), std::string::npos) << r.error().message;
-    EXPECT_EQ(sink.sent, at);  // nothing of the failing frame reached the sink
+    EXPECT_EQ(sink.sent, at);      // nothing of the failing frame reached the sink
     EXPECT_EQ(src.given, at + 1);  // and no frame after it was taken
   }
 }
