@@ -1,6 +1,7 @@
 // End-to-end runs on small worlds: sensor → explorer → vehicle, scored from ground truth (spec/planner.md).
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -107,6 +108,15 @@ TEST(ExploreEndToEnd, optimisedMotionFliesCertifiedTrajectoriesAndReportsThem) {
   EXPECT_LE(tr["certified"]["max_acc"].get<double>(), cfg.vehicle.a_max * (1 + 1e-9));
   EXPECT_GE(tr["certified"]["min_clearance_m"].get<double>(), cfg.vehicle.radius);
   EXPECT_GT(r.report["memory_bytes"]["local_grid"].get<double>(), 0.0);
+  // What the simulator measured on the flown positions (finite differences every physics step, clearance from
+  // the ground truth), independent of the certificates above.
+  std::printf("flown: max speed %.4f m/s, max acc %.4f m/s2, min clearance %.4f m, coverage %.4f\n", r.rec.max_speed,
+              r.rec.max_acc, r.rec.min_clearance_m, r.rec.coverage);
+  EXPECT_LE(r.rec.max_speed, cfg.vehicle.v_max * (1 + 1e-6));
+  EXPECT_LE(r.rec.max_acc, cfg.vehicle.a_max * (1 + 1e-6));
+  EXPECT_GE(r.rec.min_clearance_m, cfg.vehicle.radius);
+  EXPECT_GT(r.rec.max_speed, 0.5 * cfg.vehicle.v_max);  // it flies, not creeps
+  EXPECT_GE(r.rec.coverage, 0.9);                       // 0.96 measured at seed 1
 }
 
 // spec: EXPL-4
