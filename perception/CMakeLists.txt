@@ -16,6 +16,7 @@ add_library(omnitopo_perception STATIC
   pinhole_model.cpp
   radtan.cpp
   rig.cpp
+  scaled_model.cpp
   sgbm_matcher.cpp
   virtual_pair.cpp
   yaml_fields.cpp

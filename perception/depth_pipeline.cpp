@@ -66,7 +66,22 @@ Status DepthPipelineConfig::validate() const {
   if (Status s = view.validate(); !s) return Error{s.error().message, "view." + s.error().where};
   if (Status s = confidence.validate(); !s) return Error{s.error().message, "confidence." + s.error().where};
   if (Status s = quality.validate(); !s) return Error{s.error().message, "quality." + s.error().where};
+  if (max_disparities < 16 || max_disparities > 512 || max_disparities % 16 != 0)
+    return Error{"must be a multiple of 16 from 16 to 512", "max_disparities"};
+  if (view.pad_left != 0 || view.pad_right != 0)
+    return Error{"set by the pipeline from the disparity count, leave 0", "view.pad_left"};
   return Ok{};
+}
+
+int disparityCount(double f_b_max, double min_depth, int max_disparities) {
+  OMNITOPO_EXPECTS("STEREO-7", f_b_max >= 0.0 && std::isfinite(f_b_max) && min_depth > 0.0 && max_disparities >= 16 &&
+                                   max_disparities % 16 == 0);
+  // Disparities 0 .. count - 1 are searched: count - 1 must reach f b / min_depth.
+  const double need = std::min(f_b_max / min_depth + 1.0, 4096.0);
+  const int count = std::clamp(static_cast<int>(std::ceil(need / 16.0)) * 16, 16, max_disparities);
+  OMNITOPO_ENSURES("STEREO-7", count % 16 == 0 && count >= 16 && count <= max_disparities &&
+                                   (count == max_disparities || count - 1 >= f_b_max / min_depth - 1e-9));
+  return count;
 }
 
 const char* imageStateName(ImageState s) {
@@ -94,8 +109,17 @@ Result<DepthPipeline> DepthPipeline::build(const Rig& rig, const DepthPipelineCo
   p.cfg_ = cfg;
   const auto pairs = cfg.pairs.empty() ? ringPairs(rig) : cfg.pairs;
   if (pairs.empty()) return Error{"the rig has no pair of cameras to match", "pairs"};
+  for (const auto& [a, b] : pairs) {
+    if (a >= rig.cameras.size() || b >= rig.cameras.size()) continue;  // makeVirtualPair names it below
+    const double baseline = (rig.cameras[a].T_B_C.translation() - rig.cameras[b].T_B_C.translation()).norm();
+    p.widest_fb_ = std::max(p.widest_fb_, cfg.view.focal() * baseline);
+  }
+  p.num_disparities_ = disparityCount(p.widest_fb_, cfg.confidence.min_range, cfg.max_disparities);
+  VirtualViewConfig view = cfg.view;
+  view.pad_left = p.num_disparities_;
+  view.pad_right = cfg.confidence.two_way_check ? p.num_disparities_ : 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    Result<VirtualPair> vp = makeVirtualPair(rig, pairs[k].first, pairs[k].second, cfg.view);
+    Result<VirtualPair> vp = makeVirtualPair(rig, pairs[k].first, pairs[k].second, view);
     if (!vp) return Error{vp.error().message, "pairs[" + std::to_string(k) + "]"};
     p.pairs_.push_back(std::move(vp.value()));
   }
@@ -105,12 +129,7 @@ Result<DepthPipeline> DepthPipeline::build(const Rig& rig, const DepthPipelineCo
   return p;
 }
 
-int DepthPipeline::requiredDisparities() const {
-  double widest = 0.0;
-  for (const VirtualPair& p : pairs_) widest = std::max(widest, p.f * p.baseline);
-  const int d = static_cast<int>(std::ceil(widest / cfg_.confidence.min_range)) + 1;
-  return std::clamp((d + 15) / 16 * 16, 16, 512);
-}
+double DepthPipeline::minDepth() const { return widest_fb_ / (num_disparities_ - 1); }
 
 std::vector<AzimuthInterval> DepthPipeline::pairSectors() const {
   std::vector<AzimuthInterval> out;

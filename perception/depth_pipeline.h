@@ -40,10 +40,17 @@ struct DepthPipelineConfig {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   /// Stretch each view to the same mean and spread before matching (cameras differ in exposure).
   bool normalize_exposure = true;
-  /// Checks view, confidence and quality; the error names the field ("view.width", ...). The pairs are
-  /// checked by DepthPipeline::build.
+  /// The most disparities the matcher searches (a multiple of 16): caps what disparityCount asks for.
+  int max_disparities = 128;
+  /// Checks view, confidence, quality and max_disparities; the error names the field ("view.width", ...). The
+  /// pairs are checked by DepthPipeline::build.
   Status validate() const;
 };
+
+/// The disparity range a rig needs (STEREO-7): the smallest multiple of 16 above f b_max / min_depth (the
+/// disparity of a point min_depth metres deep in front of the widest pair), at least 16, at most
+/// max_disparities (a multiple of 16). Beyond the cap the nearest depth seen grows to f b_max / (count - 1).
+int disparityCount(double f_b_max, double min_depth, int max_disparities);
 
 /// What became of one camera's image.
 enum class ImageState : std::uint8_t { Ok, Missing, WrongSize, WrongFormat, TooDark, Saturated };
@@ -111,11 +118,13 @@ class DepthPipeline {
   const DepthPipelineConfig& config() const noexcept { return cfg_; }
   /// The virtual pairs, in the order of DepthFrame::pairs and DepthFrame::ranges.
   const std::vector<VirtualPair>& pairs() const noexcept { return pairs_; }
-  /// Disparities a matcher must search (a multiple of 16) to reach min_range at the widest baseline, at most 512
-  /// (SGBM's limit): when that is not enough, points nearer than f * baseline / 511 are not matched.
-  int requiredDisparities() const;
+  /// Disparities the matcher searches: disparityCount(f b of the widest pair, confidence.min_range,
+  /// max_disparities). The matched views are padded by this many columns, so every view column gets depth.
+  int numDisparities() const noexcept { return num_disparities_; }
+  /// The nearest depth (metres along a view's axis) the widest pair measures with numDisparities().
+  double minDepth() const;
   /// Each pair's azimuth interval (its views' centre azimuth +- hfov / 2), degrees, in the order of pairs();
-  /// not wrapped, so from_deg may be below -180.
+  /// from_deg wrapped into [-180, 180).
   std::vector<AzimuthInterval> pairSectors() const;
 
   /// One frame: images[i] is camera i's image (CV_8U grey or CV_8UC3 BGR; an empty Mat when it dropped out).
@@ -123,8 +132,8 @@ class DepthPipeline {
   /// the number of cameras.
   DepthFrame process(const std::vector<cv::Mat>& images, StereoMatcher& matcher, const Clock* clock = nullptr) const;
 
-  /// The two rectified views of pair k from the frame's grey images (exposure-normalised when configured);
-  /// for tests and tools.
+  /// The two rectified matched views of pair k (pair.pad columns more on the left, pad_right on the right) from
+  /// the frame's grey images (exposure-normalised when configured); for tests and tools.
   std::pair<cv::Mat, cv::Mat> rectify(std::size_t k, const std::vector<cv::Mat>& grey_images) const;
 
  private:
@@ -135,6 +144,8 @@ class DepthPipeline {
   DepthPipelineConfig cfg_;
   std::vector<VirtualPair> pairs_;
   Vec3 up_B_ = Vec3::UnitZ();
+  int num_disparities_ = 16;
+  double widest_fb_ = 0.0;
 };
 
 }  // namespace omnitopo::perception

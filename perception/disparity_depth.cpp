@@ -42,7 +42,8 @@ cv::Mat textureMap(const cv::Mat& view, int block) {
 PairDepth depthFromDisparity(const VirtualPair& pair, const cv::Mat& disparity_left, const cv::Mat* disparity_right,
                              const cv::Mat& texture, const ConfidenceConfig& cfg) {
   OMNITOPO_EXPECTS("STEREO-4", cfg.validate().ok() && disparity_left.type() == CV_32F &&
-                                   disparity_left.rows == pair.height && disparity_left.cols == pair.width &&
+                                   disparity_left.rows == pair.height &&
+                                   disparity_left.cols == pair.pad + pair.width + pair.pad_right &&
                                    texture.type() == CV_32F && texture.size() == disparity_left.size() &&
                                    (!disparity_right || disparity_right->size() == disparity_left.size()));
   PairDepth out;
@@ -52,15 +53,17 @@ PairDepth depthFromDisparity(const VirtualPair& pair, const cv::Mat& disparity_l
   const Point3f c = pair.c_left_B.cast<float>();
   std::size_t sampled = 0;
   for (int v = 0; v < pair.height; v += cfg.point_step) {
-    const float* d_row = disparity_left.ptr<float>(v);
-    const float* t_row = texture.ptr<float>(v);
-    const std::uint8_t* ok_l = pair.valid_left.ptr<std::uint8_t>(v);
+    // Rows of the matched views, from view column 0.
+    const float* d_row = disparity_left.ptr<float>(v) + pair.pad;
+    const float* t_row = texture.ptr<float>(v) + pair.pad;
+    const std::uint8_t* ok_l = pair.valid_left.ptr<std::uint8_t>(v) + pair.pad;
     const std::uint8_t* ok_r = pair.valid_right.ptr<std::uint8_t>(v);
     float* range_row = out.range.ptr<float>(v);
     for (int u = 0; u < pair.width; u += cfg.point_step) {
       ++sampled;
       const float d = d_row[u];
-      const int ur = d > 0.0f ? static_cast<int>(std::lround(static_cast<double>(u) - d)) : u;
+      // The right view's matched column (from its column 0) of this pixel.
+      const int ur = pair.pad + (d > 0.0f ? static_cast<int>(std::lround(static_cast<double>(u) - d)) : u);
       if (!ok_l[u] || ur < 0 || !ok_r[ur]) {
         ++out.counts.outside_view;
         continue;
@@ -82,20 +85,20 @@ PairDepth depthFromDisparity(const VirtualPair& pair, const cv::Mat& disparity_l
       }
       const double z = fb / d;
       const Vec3 p_V = z * pair.rayV(u, v);
-      const double range = p_V.norm();
-      if (range < cfg.min_range || range > cfg.max_range) {
+      const Point3f p_B = c + R * p_V.cast<float>();
+      const double range_B = p_B.cast<double>().norm();
+      if (range_B < cfg.min_range || range_B > cfg.max_range) {
         ++out.counts.out_of_range;
         continue;
       }
       ++out.counts.kept;
-      range_row[u] = static_cast<float>(range);
-      out.points_B.push_back(c + R * p_V.cast<float>());
+      range_row[u] = static_cast<float>(p_V.norm());
+      out.points_B.push_back(p_B);
     }
   }
   OMNITOPO_ENSURES("STEREO-5", out.counts.total() == sampled && out.counts.kept == out.points_B.size());
   for (const Point3f& p : out.points_B)
-    OMNITOPO_ENSURES("STEREO-4",
-                     (p - c).norm() <= cfg.max_range * (1 + 1e-5) && (p - c).norm() >= cfg.min_range * (1 - 1e-5));
+    OMNITOPO_ENSURES("STEREO-4", p.norm() <= cfg.max_range * (1 + 1e-5) && p.norm() >= cfg.min_range * (1 - 1e-5));
   return out;
 }
 

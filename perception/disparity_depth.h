@@ -21,9 +21,11 @@ struct ConfidenceConfig {
   double lr_tolerance_px = 1.0;  ///< |d_left(u) - d_right(u - d)| allowed, pixels
   double min_texture = 2.0;      ///< mean |horizontal gradient| over the block, grey levels per pixel
   int texture_block = 7;         ///< odd block size of the texture measure, pixels
-  double min_range = 0.2;        ///< metres from the left view's centre
-  double max_range = 5.0;        ///< metres from the left view's centre
-  int point_step = 1;            ///< keep every step-th pixel along u and v (1: all)
+  /// Metres from the body origin, where the planner measures ranges from. The pipeline's matcher also searches
+  /// enough disparities to reach this depth (DepthPipeline::numDisparities).
+  double min_range = 0.3;
+  double max_range = 5.0;  ///< metres from the body origin
+  int point_step = 1;      ///< keep every step-th pixel along u and v (1: all)
   /// Names the bad field.
   Status validate() const;
 };
@@ -34,7 +36,7 @@ struct PixelCounts {
   std::size_t no_match = 0;      ///< the matcher found none
   std::size_t left_right = 0;    ///< failed the left-right check
   std::size_t low_texture = 0;   ///< too little texture to trust
-  std::size_t out_of_range = 0;  ///< range outside [min_range, max_range]
+  std::size_t out_of_range = 0;  ///< range from the body origin outside [min_range, max_range]
   std::size_t kept = 0;          ///< became a point
   /// Every sampled pixel: the sum of the six counts.
   std::size_t total() const { return outside_view + no_match + left_right + low_texture + out_of_range + kept; }
@@ -45,16 +47,18 @@ struct PixelCounts {
 /// One pair's depth.
 struct PairDepth {
   std::vector<Point3f> points_B;  ///< body frame, metres
-  cv::Mat range;                  ///< CV_32F, metres from the left centre per view pixel; 0 where filtered out
-  PixelCounts counts;             ///< where every sampled pixel of the left view went
+  /// CV_32F, width x height: metres from the left view's centre along each view pixel's ray; 0 where filtered out.
+  cv::Mat range;
+  PixelCounts counts;  ///< where every sampled pixel of the left view went
 };
 
 /// Mean absolute horizontal gradient of a CV_8U view over block x block windows (CV_32F).
 cv::Mat textureMap(const cv::Mat& view, int block);
 
-/// The points of one pair (STEREO-4): for a kept pixel (u, v) with disparity d, z = f b / d and
-/// p_B = c_left_B + R_B_V z ((u - cx) / f, (v - cy) / f, 1). `disparity_right` (null: no check here) is the
-/// right view's disparity for the two-way check; `texture` is textureMap of the left view.
+/// The points of one pair (STEREO-4): for a kept view pixel (u, v) with disparity d, z = f b / d and
+/// p_B = c_left_B + R_B_V z ((u - cx) / f, (v - cy) / f, 1). The disparities and the texture are of the matched
+/// views (pair.pad more columns on the left: view column u is their column u + pad). `disparity_right` (null: no
+/// check here) is the right view's disparity for the two-way check; `texture` is textureMap of the left view.
 PairDepth depthFromDisparity(const VirtualPair& pair, const cv::Mat& disparity_left, const cv::Mat* disparity_right,
                              const cv::Mat& texture, const ConfidenceConfig& cfg);
 

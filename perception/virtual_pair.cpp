@@ -20,15 +20,16 @@ Vec3 rigUp(const Rig& rig) {
 
 /// Fills the table of one view: source pixel at `level` of each view pixel, or -1.
 void buildTable(const VirtualPair& pair, const Camera& cam, int level, cv::Mat& map, cv::Mat& valid) {
-  map.create(pair.height, pair.width, CV_32FC2);
-  valid.create(pair.height, pair.width, CV_8U);
+  const int cols = pair.pad + pair.width + pair.pad_right;
+  map.create(pair.height, cols, CV_32FC2);
+  valid.create(pair.height, cols, CV_8U);
   const Eigen::Matrix3d R_C_V = cam.T_B_C.linear().transpose() * pair.R_B_V;
   const double scale = 1.0 / double(1 << level);
   for (int v = 0; v < pair.height; ++v) {
     auto* m = map.ptr<cv::Vec2f>(v);
     auto* ok = valid.ptr<std::uint8_t>(v);
-    for (int u = 0; u < pair.width; ++u) {
-      const std::optional<Vec2> uv = cam.model->project(R_C_V * pair.rayV(u, v));
+    for (int u = 0; u < cols; ++u) {
+      const std::optional<Vec2> uv = cam.model->project(R_C_V * pair.rayV(u - pair.pad, v));
       if (uv && cam.model->inImage(*uv)) {
         // Pixel centres at level L: (x + 0.5) / 2^L - 0.5.
         m[u] = cv::Vec2f(static_cast<float>((uv->x() + 0.5) * scale - 0.5),
@@ -64,6 +65,8 @@ Status VirtualViewConfig::validate() const {
   if (width < 16 || width > 4096) return Error{"must be 16 to 4096 pixels", "width"};
   if (height < 16 || height > 4096) return Error{"must be 16 to 4096 pixels", "height"};
   if (!(hfov_deg >= 10.0 && hfov_deg <= 150.0)) return Error{"must be 10 to 150 degrees", "hfov_deg"};
+  if (pad_left < 0 || pad_left > 1024) return Error{"must be 0 to 1024 columns", "pad_left"};
+  if (pad_right < 0 || pad_right > 1024) return Error{"must be 0 to 1024 columns", "pad_right"};
   return Ok{};
 }
 
@@ -109,6 +112,8 @@ Result<VirtualPair> makeVirtualPair(const Rig& rig, std::size_t a, std::size_t b
   p.baseline = baseline;
   p.width = cfg.width;
   p.height = cfg.height;
+  p.pad = cfg.pad_left;
+  p.pad_right = cfg.pad_right;
   p.f = cfg.focal();
   p.cx = (cfg.width - 1) / 2.0;
   p.cy = (cfg.height - 1) / 2.0;

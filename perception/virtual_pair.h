@@ -19,6 +19,13 @@ struct VirtualViewConfig {
   int width = 320;          ///< pixels
   int height = 240;         ///< pixels
   double hfov_deg = 100.0;  ///< horizontal field of view of each view (D2SLAM: the 190 degree lens less 90)
+  /// Columns the matched views extend to the left of the view (at least the matcher's disparity count): a
+  /// matcher finds nothing in the first num_disparities columns of what it is given, so the tables sample
+  /// that much more of each fisheye and every column of the view can get depth (STEREO-2).
+  int pad_left = 0;
+  /// Columns they extend to the right: the same for a right-to-left match (the two-way check), which finds
+  /// nothing in the last num_disparities columns.
+  int pad_right = 0;
   /// Names the bad field.
   Status validate() const;
   /// Focal length in pixels: (width / 2) / tan(hfov / 2).
@@ -40,14 +47,18 @@ struct VirtualPair {
   ///@{
   int width = 0, height = 0;  ///< size of both views, pixels
   ///@}
+  int pad = 0;        ///< columns the matched views add on the left of the view (VirtualViewConfig::pad_left)
+  int pad_right = 0;  ///< columns they add on the right (VirtualViewConfig::pad_right)
   ///@{
   int level_left = 0, level_right = 0;  ///< pyramid level of each fisheye image the tables sample
   ///@}
   ///@{
-  cv::Mat map_left, map_right;  ///< CV_32FC2: source pixel (at that level) per view pixel; -1 where none
+  /// CV_32FC2, (pad + width + pad_right) x height: source pixel (at that level) per matched-view pixel, -1 where
+  /// none; matched-view column u + pad is view column u.
+  cv::Mat map_left, map_right;
   ///@}
   ///@{
-  cv::Mat valid_left, valid_right;  ///< CV_8U: 255 where the view pixel has a source pixel
+  cv::Mat valid_left, valid_right;  ///< CV_8U, the tables' size: 255 where the pixel has a source pixel
   ///@}
 
   /// Direction of view pixel (u, v) in the view frame (not unit).

@@ -50,7 +50,7 @@ void runPipeline(benchmark::State& state, bool two_way) {
   cfg.confidence.min_range = 0.6;
   const DepthPipeline pipe = DepthPipeline::build(itbt(), cfg).value();
   SgbmConfig sc;
-  sc.num_disparities = pipe.requiredDisparities();
+  sc.num_disparities = pipe.numDisparities();
   sc.disp12_max_diff = two_way ? -1 : 1;
   SgbmMatcher sgbm(sc);
   const std::vector<cv::Mat> images = frame(1);

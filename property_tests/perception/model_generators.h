@@ -12,6 +12,7 @@
 #include "omnitopo/perception/mei_model.h"
 #include "omnitopo/perception/ocam_model.h"
 #include "omnitopo/perception/pinhole_model.h"
+#include "omnitopo/perception/scaled_model.h"
 
 namespace omnitopo::perception::testing {
 
@@ -107,8 +108,8 @@ inline CameraModelPtr genPinhole() {
   return m.value();
 }
 
-/// Any of the five families.
-inline CameraModelPtr genAnyModel() {
+/// One of the five families.
+inline CameraModelPtr genFamilyModel() {
   switch (*rc::gen::inRange(0, 5)) {
     case 0: return genKannalaBrandt();
     case 1: return genMei();
@@ -117,6 +118,17 @@ inline CameraModelPtr genAnyModel() {
     default: return genPinhole();
   }
 }
+
+/// A model of one of the families at another resolution (0.5, 2 or 3 times).
+inline CameraModelPtr genScaledModel() {
+  const CameraModelPtr inner = genFamilyModel();
+  Result<CameraModelPtr> m = ScaledModel::make(inner, *rc::gen::element(0.5, 2.0, 3.0));
+  RC_PRE(m.ok());
+  return m.value();
+}
+
+/// Any of the five families, or one of them scaled (one case in six).
+inline CameraModelPtr genAnyModel() { return *rc::gen::inRange(0, 6) == 0 ? genScaledModel() : genFamilyModel(); }
 
 /// A direction at angle theta in [lo, hi] from the axis, any azimuth, scaled by 0.01 to 100.
 inline Vec3 genDirection(double lo, double hi) {

@@ -55,6 +55,41 @@ RC_GTEST_PROP(CameraModels, directionsBeyondTheFieldOfViewDoNotProject, ()) {
   RC_ASSERT(!m->project(p, J).has_value());
 }
 
+// spec: CAM-5
+RC_GTEST_PROP(CameraModels, aScaledModelIsTheLensOnAResizedImage, ()) {
+  const CameraModelPtr inner = genFamilyModel();
+  const double s = *rc::gen::element(0.5, 2.0, 3.0);
+  const Result<CameraModelPtr> made = ScaledModel::make(inner, s);
+  const ImageSize is = inner->imageSize();
+  if (s == 0.5 && (is.width % 2 || is.height % 2)) {
+    RC_ASSERT(!made.ok());
+    RC_ASSERT(made.error().where == "scale");
+    return;
+  }
+  RC_ASSERT(made.ok());
+  const CameraModel& m = *made.value();
+  RC_ASSERT(m.imageSize() == (ImageSize{static_cast<int>(is.width * s), static_cast<int>(is.height * s)}));
+  RC_ASSERT(m.maxAngle() == inner->maxAngle());
+  const Vec3 p = genDirection(0.0, inner->maxAngle());
+  ProjectionJacobian J, Ji;
+  const std::optional<Vec2> uv = m.project(p, J), ui = inner->project(p, Ji);
+  RC_ASSERT(uv.has_value() && ui.has_value());
+  RC_ASSERT((*uv - ((*ui + Vec2(0.5, 0.5)) * s - Vec2(0.5, 0.5))).norm() < 1e-9 * (1.0 + uv->norm()));
+  RC_ASSERT((J - s * Ji).norm() <= 1e-12 * (1.0 + J.norm()));
+  // The image's corners are the scaled image's corners: the outer pixel edges map onto each other.
+  const std::optional<Vec3> a = m.unproject(Vec2(-0.5, -0.5)), b = inner->unproject(Vec2(-0.5, -0.5));
+  RC_ASSERT(a.has_value() == b.has_value());
+  if (a) RC_ASSERT(angleBetween(*a, *b) < 1e-9);
+}
+
+TEST(CameraModels, scaledModelsRefuseBadScales) {
+  const CameraModelPtr kb = KannalaBrandtModel::make({300, 300, 320, 240, 0, 0, 0, 0, {640, 480}, 200}).value();
+  EXPECT_EQ(ScaledModel::make(kb, 0.0).error().where, "scale");
+  EXPECT_EQ(ScaledModel::make(kb, 0.33).error().where, "scale");  // 211.2 x 158.4 pixels
+  EXPECT_EQ(ScaledModel::make(nullptr, 1.0).error().where, "model");
+  EXPECT_EQ(ScaledModel::make(kb, 0.25).value()->imageSize(), (ImageSize{160, 120}));
+}
+
 // spec: CAM-1
 TEST(CameraModels, zeroAndNonFiniteInputsAreRefused) {
   KannalaBrandtParams p{300, 300, 320, 240, 0, 0, 0, 0, {640, 480}, 200};

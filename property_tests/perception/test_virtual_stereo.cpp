@@ -202,7 +202,10 @@ RC_GTEST_PROP(VirtualStereo, triangulationAndAccounting, ()) {
       const Vec3 want = p.c_left_B + p.R_B_V * (p.f * p.baseline / d * p.rayV(u, v));
       RC_ASSERT(i < out.points_B.size());
       RC_ASSERT((out.points_B[i].cast<double>() - want).norm() < 1e-4 * (1.0 + want.norm()));
-      RC_ASSERT(r >= cfg.min_range * (1 - 1e-6) && r <= cfg.max_range * (1 + 1e-6));
+      // Kept by its range from the body origin; the range image holds the range from the left centre.
+      const double from_body = out.points_B[i].cast<double>().norm();
+      RC_ASSERT(from_body >= cfg.min_range * (1 - 1e-5) && from_body <= cfg.max_range * (1 + 1e-5));
+      RC_ASSERT(std::abs(r - (want - p.c_left_B).norm()) < 1e-4 * (1.0 + r));
       RC_ASSERT(tex.at<float>(v, u) >= cfg.min_texture);
       ++i;
     }
@@ -232,6 +235,88 @@ TEST(VirtualStereo, leftRightCheckDropsInconsistentPixels) {
   EXPECT_EQ(out.counts.left_right, 20u * 48u);
   EXPECT_EQ(out.counts.outside_view, 10u * 48u);
   EXPECT_EQ(out.counts.kept, 34u * 48u);
+}
+
+// spec: STEREO-2 STEREO-4
+RC_GTEST_PROP(VirtualStereo, paddedTablesAreTheViewExtendedAndTheFilterReadsTheirColumns, ()) {
+  const Rig rig = genPairRig();
+  VirtualViewConfig view;
+  view.width = 64;
+  view.height = 48;
+  const VirtualPair plain = makeVirtualPair(rig, 0, 1, view).value();
+  view.pad_left = *rc::gen::inRange(1, 40);
+  view.pad_right = *rc::gen::inRange(0, 40);
+  const VirtualPair padded = makeVirtualPair(rig, 0, 1, view).value();
+  RC_ASSERT(padded.map_left.cols == 64 + view.pad_left + view.pad_right);
+  RC_ASSERT(padded.f == plain.f && padded.cx == plain.cx);
+  // The view's columns are the padded tables' columns pad .. pad + width - 1, exactly.
+  const cv::Rect inner(view.pad_left, 0, 64, 48);
+  RC_ASSERT(cv::norm(padded.map_left(inner), plain.map_left, cv::NORM_INF) == 0.0);
+  RC_ASSERT(cv::norm(padded.map_right(inner), plain.map_right, cv::NORM_INF) == 0.0);
+  // One disparity everywhere: the points of the padded pair are the plain pair's.
+  const float d = static_cast<float>(*real(2.0, 20.0));
+  ConfidenceConfig cfg;
+  cfg.min_range = 0.01;
+  cfg.max_range = 1e3;
+  cfg.min_texture = 0.0;
+  const cv::Mat tex_plain(48, 64, CV_32F, cv::Scalar(5.0f)),
+      tex_padded(48, padded.map_left.cols, CV_32F, cv::Scalar(5.0f));
+  const PairDepth a = depthFromDisparity(plain, cv::Mat(48, 64, CV_32F, cv::Scalar(d)), nullptr, tex_plain, cfg);
+  const PairDepth b =
+      depthFromDisparity(padded, cv::Mat(48, padded.map_left.cols, CV_32F, cv::Scalar(d)), nullptr, tex_padded, cfg);
+  RC_ASSERT(b.range.cols == 64);
+  // The padded right view has the columns the plain one lacked: at least as many kept, the shared ones equal.
+  RC_ASSERT(b.counts.kept >= a.counts.kept);
+  for (int v = 0; v < 48; ++v)
+    for (int u = 0; u < 64; ++u)
+      if (a.range.at<float>(v, u) > 0.0f) RC_ASSERT(a.range.at<float>(v, u) == b.range.at<float>(v, u));
+}
+
+// spec: STEREO-7
+RC_GTEST_PROP(VirtualStereo, theDisparityCountIsTheSmallestThatReachesTheNearestDepth, ()) {
+  const double fb = *real(0.0, 120.0), min_depth = *real(0.05, 3.0);
+  const int cap = 16 * *rc::gen::inRange(1, 33);
+  const int n = disparityCount(fb, min_depth, cap);
+  RC_ASSERT(n % 16 == 0 && n >= 16 && n <= cap);
+  const double need = fb / min_depth;  // the disparity of a point min_depth deep
+  if (n < cap) RC_ASSERT(n - 1 >= need);
+  if (n > 16) RC_ASSERT(n - 16 - 1 < need);  // 16 fewer would not reach it
+}
+
+// spec: STEREO-7 STEREO-2
+TEST(VirtualStereo, theRigsDisparityRangeAndEveryColumnGetsDepth) {
+  KalibrReadOptions o;
+  o.max_fov_deg = 190.0;
+  const Result<Rig> nxt = parseKalibrCamchain(readFisheyeText("omninxt/fisheye_cams.yaml"), "fisheye_cams.yaml", o);
+  ASSERT_TRUE(nxt.ok());
+  DepthPipelineConfig cfg;
+  const DepthPipeline omninxt = DepthPipeline::build(nxt.value(), cfg).value();
+  double widest = 0.0;
+  for (const VirtualPair& p : omninxt.pairs()) widest = std::max(widest, p.baseline);
+  std::printf("omninxt: widest pair %.4f m, f %.2f px: %d disparities\n", widest, cfg.view.focal(),
+              omninxt.numDisparities());
+  EXPECT_EQ(omninxt.numDisparities(), 80) << "its widest pair (0.154 m) needs 69.8 disparities for 0.3 m: 80";
+  EXPECT_LE(omninxt.minDepth(), 0.3);
+  const Result<Rig> itbt = parseItbtConfig(readFisheyeText("itbt_sample/config.yaml"), "config.yaml");
+  const DepthPipeline pipe = DepthPipeline::build(itbt.value(), cfg).value();
+  EXPECT_EQ(pipe.numDisparities(), 128) << "0.29 m pairs would need 144 for 0.3 m: capped";
+  EXPECT_GT(pipe.minDepth(), 0.3);
+  EXPECT_LT(pipe.minDepth(), 0.32);
+  for (const VirtualPair& p : pipe.pairs()) EXPECT_EQ(p.pad, 128);
+  // On the real frame the first 64 columns of every pair's view have depth (none had without the padding).
+  SgbmConfig sc;
+  sc.num_disparities = pipe.numDisparities();
+  SgbmMatcher sgbm(sc);
+  std::vector<cv::Mat> imgs;
+  for (int c = 1; c <= 4; ++c) imgs.push_back(readGrey("itbt_sample/cam" + std::to_string(c) + "/00001.png"));
+  const DepthFrame f = pipe.process(imgs, sgbm);
+  int pairs_with_left_depth = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const int left = cv::countNonZero(f.ranges[k].colRange(0, 64));
+    std::printf("itbt pair %zu: %d pixels with depth in view columns 0-63\n", k, left);
+    pairs_with_left_depth += left > 64 * 240 / 20;
+  }
+  EXPECT_GE(pairs_with_left_depth, 3) << "frame 1's cam1-cam2 side is a plain wall";
 }
 
 // spec: STEREO-1
@@ -371,7 +456,7 @@ TEST(DepthPipeline, degradedInputsAreReportedNeverFatal) {
     EXPECT_NEAR(a.to_deg - a.from_deg, cfg.view.hfov_deg, 1e-9);
   }
   SgbmConfig sc;
-  sc.num_disparities = pipe.requiredDisparities();
+  sc.num_disparities = pipe.numDisparities();
   SgbmMatcher sgbm(sc);
   std::vector<cv::Mat> imgs;
   for (int c = 1; c <= 4; ++c) imgs.push_back(readGrey("itbt_sample/cam" + std::to_string(c) + "/00001.png"));

@@ -1,6 +1,7 @@
-# Tests of sim: loaders, ground truth, sensor, coverage, vehicle, built-in and generated worlds.
+# Tests of sim: loaders, ground truth, sensor, rendered cameras, coverage, vehicle, built-in and generated worlds.
 add_executable(sim_tests
   builtin_worlds_test.cpp
+  camera_renderer_test.cpp
   coverage_test.cpp
   ground_truth_test.cpp
   map_readers_test.cpp
