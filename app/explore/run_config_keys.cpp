@@ -107,7 +107,10 @@ void declareLocal(Group<LocalPlannerConfig>& g) {
              [](Group<trajopt::OptimiserOptions>& o) {
                using O = trajopt::OptimiserOptions;
                o.key("max_iterations", &O::max_iterations, "", "NLopt: objective evaluations; Ipopt: iterations")
-                   .key("tolerance", &O::tolerance, "", "relative tolerance on the cost (NLopt), overall (Ipopt)");
+                   .key("tolerance", &O::tolerance, "", "relative tolerance on the cost (NLopt), overall (Ipopt)")
+                   .key("max_seconds", &O::max_seconds, "s",
+                        "time budget of one solve, NLopt wall clock, Ipopt CPU time (0: none; runs are then bit "
+                        "for bit)");
              })
       .group("weights", &C::weights, "the optimiser's cost terms",
              [](Group<trajopt::Weights>& w) {

@@ -4,6 +4,7 @@
 #include <rapidcheck.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <ranges>
@@ -151,6 +152,43 @@ TEST_P(OptimiserConformance, isDeterministic) {
     RC_ASSERT(a.control == b.control);
     RC_ASSERT(a.iterations == b.iterations);
   }));
+}
+
+// A field that takes at least 0.2 ms of the CPU per query: a solve made slow, so that a budget runs out.
+struct SlowField : SphereField {
+  double clearance(const Vec3& p, Vec3* grad) const override {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+    return SphereField::clearance(p, grad);
+  }
+};
+
+// spec: LOCAL-5
+TEST_P(OptimiserConformance, aTimeBudgetEndsTheSolveWithTheStartAndTheEndKept) {
+  SlowField field;
+  field.spheres.push_back({Vec3(1.0, 0.3, 0.0), 0.3});
+  SplineProblem prob;
+  prob.p_end = Vec3(2.5, 0.0, 0.0);
+  prob.dt = 0.4;
+  for (int k = 0; k < 13; ++k) prob.reference.push_back(std::clamp((k - 1.0) / 10.0, 0.0, 1.0) * prob.p_end);
+  prob.field = &field;
+  OptimiserOptions options;
+  options.max_iterations = 8;
+  const auto unbounded = makeOptimiser(GetParam(), options)->optimise(prob).value();
+  options.max_seconds = 1e-3;  // less than one objective evaluation (tens of field queries)
+  const auto bounded = makeOptimiser(GetParam(), options)->optimise(prob).value();
+  EXPECT_GT(unbounded.iterations, 3);
+  EXPECT_LE(bounded.iterations, 2);
+  EXPECT_FALSE(bounded.converged);
+  const UniformBSpline s{0.0, prob.dt, bounded.control};
+  EXPECT_LT((s.span(0).col(0) - prob.p0).norm(), 1e-9);
+  const SpanCoefficients last = s.span(s.spans() - 1);
+  EXPECT_LT(
+      (last.col(0) + prob.dt * (last.col(1) + prob.dt * (last.col(2) + prob.dt * last.col(3))) - prob.p_end).norm(),
+      1e-9);
+  options.max_seconds = -1.0;
+  EXPECT_EQ(options.validate().error().where, "optimiser.max_seconds");
 }
 
 // spec: LOCAL-5

@@ -112,6 +112,7 @@ Result<OptimiserResult> IpoptOptimiser::optimise(const SplineProblem& problem) {
     app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
     app->Options()->SetNumericValue("tol", options_.tolerance);
     app->Options()->SetNumericValue("acceptable_tol", 10.0 * options_.tolerance);
+    if (options_.max_seconds > 0.0) app->Options()->SetNumericValue("max_cpu_time", options_.max_seconds);
     if (app->Initialize() != Ipopt::Solve_Succeeded) return Error{"Ipopt failed to initialise", "optimiser.ipopt"};
     app_ = std::make_unique<App>(App{app});
   }

@@ -34,6 +34,7 @@ Result<OptimiserResult> NloptOptimiser::optimise(const SplineProblem& problem) {
   nlopt_set_min_objective(opt.get(), &penalisedCost, &scaled);
   nlopt_set_maxeval(opt.get(), options_.max_iterations);
   nlopt_set_ftol_rel(opt.get(), options_.tolerance);
+  if (options_.max_seconds > 0.0) nlopt_set_maxtime(opt.get(), options_.max_seconds);
   double f = 0.0;
   const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
   OptimiserResult out;

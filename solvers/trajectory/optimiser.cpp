@@ -13,6 +13,8 @@ Status OptimiserOptions::validate() const {
   if (max_iterations < 1) return Error{"must be at least 1", "optimiser.max_iterations"};
   if (!(std::isfinite(tolerance) && tolerance > 0.0))
     return Error{"must be finite and positive", "optimiser.tolerance"};
+  if (!(std::isfinite(max_seconds) && max_seconds >= 0.0))
+    return Error{"must be finite and >= 0 (0: no budget)", "optimiser.max_seconds"};
   return Ok{};
 }
 

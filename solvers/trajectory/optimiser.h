@@ -28,6 +28,10 @@ struct OptimiserSpecs {
 struct OptimiserOptions {
   int max_iterations = 100;  ///< NLopt: objective evaluations; Ipopt: iterations
   double tolerance = 1e-4;   ///< relative tolerance on the cost (NLopt), overall tolerance (Ipopt)
+  /// Time budget of one solve, seconds: NLopt's maxtime (wall clock), Ipopt's max_cpu_time (process CPU time);
+  /// the best point found is returned when it runs out (converged false). 0: none, the default, because a
+  /// budget makes a run depend on the machine's speed and load (runs are bit for bit only without one).
+  double max_seconds = 0.0;
   /// Names the bad field.
   Status validate() const;
 };
