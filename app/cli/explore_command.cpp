@@ -24,6 +24,8 @@ struct ExploreOptions {
   std::string config;
   double max_sim_time = 0.0;
   std::string bag;
+  std::string depth;  ///< empty: the config's (ray-cast by default)
+  std::string rig;
 };
 
 [[noreturn]] void fail(const std::string& what) {
@@ -42,6 +44,11 @@ void runExplore(const ExploreOptions& o) {
   run.config = cfg.value();
   run.out_dir = o.out;
   if (o.max_sim_time > 0.0) run.config.sim.max_sim_time_s = o.max_sim_time;
+  explore::DepthConfig& depth = run.config.depth;
+  if (!o.depth.empty()) depth.source = o.depth == "stereo" ? explore::DepthKind::Stereo : explore::DepthKind::Raycast;
+  if (!o.rig.empty()) depth.stereo.rig = o.rig;
+  if (depth.source == explore::DepthKind::Stereo && depth.stereo.rig.empty())
+    depth.stereo.rig = dataDir() + "/fisheye/omninxt/fisheye_cams.yaml";
 
   const bool tty = isatty(fileno(stderr));
   double last_print = -1e9;
@@ -84,6 +91,13 @@ void registerExploreCommands(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   ex->add_option("--bag", opts->bag,
                  "also write the run as a ROS bag (odometry, clouds, tf, setpoints, trajectory, markers; topo only)");
+  ex->add_option("--depth", opts->depth,
+                 "raycast (the sensor's rays with range noise) or stereo (rendered fisheye images through the "
+                 "perception pipeline); default: the config's, raycast")
+      ->check(CLI::IsMember({"raycast", "stereo"}));
+  ex->add_option("--rig", opts->rig,
+                 "calibration of the stereo rig (Kalibr camchain or ITBT config); default: the data folder's "
+                 "OmniNxt camchain");
   ex->callback([opts] { runExplore(*opts); });
 
   CLI::App* worlds = app.add_subcommand("worlds", "list the built-in worlds and the data folder's worlds");

@@ -9,6 +9,7 @@
 #include "omnitopo/app/cli/bench_command.h"
 #include "omnitopo/app/cli/config_command.h"
 #include "omnitopo/app/cli/demo_command.h"
+#include "omnitopo/app/cli/depth_command.h"
 #include "omnitopo/app/cli/explore_command.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   omnitopo::cli::registerBenchCommand(app);
   omnitopo::cli::registerConfigCommand(app);
   omnitopo::cli::registerDemoCommand(app);
+  omnitopo::cli::registerDepthCommand(app);
   omnitopo::cli::registerExploreCommands(app);
   omnitopo::cli::registerReplayCommand(app);
   try {

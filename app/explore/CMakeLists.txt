@@ -1,7 +1,8 @@
-# app/explore: the simulated exploration run (sensor → policy → vehicle), its config and its report files.
+# app/explore: the simulated exploration run (depth source → policy → vehicle), its config and its report files.
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 add_library(omnitopo_explore STATIC
+  depth_source.cpp
   run_config.cpp
   run_config_keys.cpp
   run_report.cpp

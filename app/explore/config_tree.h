@@ -40,13 +40,23 @@ inline std::string numberText(double v) {
   return std::string(buf, r.ptr);
 }
 
+/// A string as a double-quoted YAML scalar (an empty one would read back as null).
+inline std::string quoted(const std::string& v) {
+  std::string out = "\"";
+  for (const char c : v) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 /// Declares the members of struct S inside a group node.
 template <class S>
 class Group {
  public:
   explicit Group(Node& node) : node_(node) {}
 
-  /// A value member: double, bool, or an integer type.
+  /// A value member: double, bool, an integer type or a string.
   template <class T>
   Group& key(std::string name, T S::*member, std::string unit, std::string doc) {
     Node n{std::move(name), std::move(unit), std::move(doc), {}, {}, {}, {}, {}, {}, {}};
@@ -63,6 +73,8 @@ class Group {
       const T& field = static_cast<const S*>(parent)->*member;
       if constexpr (std::is_same_v<T, bool>)
         return std::string(field ? "true" : "false");
+      else if constexpr (std::is_same_v<T, std::string>)
+        return quoted(field);
       else if constexpr (std::is_floating_point_v<T>)
         return numberText(field);
       else
@@ -117,6 +129,8 @@ class Group {
   static std::string typeName() {
     if constexpr (std::is_same_v<T, bool>)
       return "true or false";
+    else if constexpr (std::is_same_v<T, std::string>)
+      return "text";
     else if constexpr (std::is_floating_point_v<T>)
       return "a number";
     else if constexpr (std::is_unsigned_v<T>)

@@ -22,6 +22,7 @@ Status SimConfig::validate() const {
 
 void RunConfig::setSeed(std::uint64_t seed) {
   sensor.seed = seed;
+  depth.stereo.render.seed = seed;
   explorer.global.seed = seed;
   dense.seed = seed;
 }
@@ -43,6 +44,7 @@ Status RunConfig::validate() const {
   if (Status s = within("vehicle", vehicle.validate()); !s) return s;
   if (Status s = within("explorer", explorer.validate(vehicle)); !s) return s;
   if (Status s = within("dense", dense.validate()); !s) return s;
+  if (Status s = within("depth", depth.validate()); !s) return s;
   if (explorer.graph.descriptor.d_max != sensor.d_max)
     return Error{"the descriptor's d_max " + std::to_string(explorer.graph.descriptor.d_max) +
                      " differs from the sensor's " + std::to_string(sensor.d_max) + " (it follows sensor.d_max)",

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "omnitopo/app/explore/depth_source.h"
 #include "omnitopo/baselines/dense/dense_explorer.h"
 #include "omnitopo/core/result.h"
 #include "omnitopo/planner/explorer.h"
@@ -35,7 +36,8 @@ struct RunConfig {
   planner::VehicleLimits vehicle;
   planner::ExplorerConfig explorer;
   dense::DenseConfig dense;  ///< the dense baseline (`--method dense`)
-  /// Sets every seed (sensor noise, built-in world, ATSP) from one number.
+  DepthConfig depth;         ///< ray-cast (default) or stereo depth (`--depth stereo`)
+  /// Sets every seed (sensor noise, rendered textures and noise, built-in world, ATSP) from one number.
   void setSeed(std::uint64_t seed);
   /// Checks every part and their agreement (the descriptor's d_max is the sensor's); an Error's `where` is the
   /// full key (explorer.local.front_end.window_edge_m) when the part names one.
@@ -46,7 +48,7 @@ struct RunConfig {
 /// within 0.1 m (ground_truth.point_radius), so that a sparse scanned surface is closed.
 RunConfig defaultRunConfig();
 
-/// Reads a YAML config over base (sections sim, ground_truth, sensor, vehicle, explorer, dense, nested as the
+/// Reads a YAML config over base (sections sim, ground_truth, sensor, vehicle, explorer, dense, depth, nested as the
 /// structs nest). An Error names file:line and the full key, for a key it cannot read and for one that fails
 /// validation (file alone when the key was not in the file).
 Result<RunConfig> loadRunConfig(const std::string& path, RunConfig base = defaultRunConfig());

@@ -201,6 +201,43 @@ void declareDense(Group<dense::DenseConfig>& g) {
       .key("wake_min_new_m3", &C::wake_min_new_m3, "m³", "new volume before dormant clusters are tried again");
 }
 
+void declareStereo(Group<StereoDepthConfig>& g) {
+  using St = StereoDepthConfig;
+  g.key("rig", &St::rig, "", "calibration file (Kalibr camchain or ITBT config); empty: the data folder's OmniNxt")
+      .key("max_fov_deg", &St::max_fov_deg, "deg", "full field of view of a Kalibr camera")
+      .key("render_scale", &St::render_scale, "", "render at this fraction of the calibrated resolution")
+      .key("opencv_threads", &St::opencv_threads, "", "OpenCV's threads (SGBM 3-way's stripes follow it)")
+      .group("render", &St::render, "the rendered fisheye images",
+             [](Group<sim::CameraRenderConfig>& r) {
+               using R = sim::CameraRenderConfig;
+               r.key("max_range", &R::max_range, "m", "a ray that hits nothing closer sees the far grey")
+                   .key("textureless_fraction", &R::textureless_fraction, "", "probability that a patch has no texture")
+                   .key("patch_size", &R::patch_size, "m", "edge of the square patches a surface is split into")
+                   .key("exposure_spread", &R::exposure_spread, "", "camera gains are drawn in [1 - s, 1 + s]")
+                   .key("offset_spread", &R::offset_spread, "", "camera offsets are drawn in [-s, s] grey levels")
+                   .key("noise_sigma", &R::noise_sigma, "", "per-pixel Gaussian noise, grey levels");
+             })
+      .group("pipeline", &St::pipeline, "the depth pipeline",
+             [](Group<perception::DepthPipelineConfig>& p) {
+               using P = perception::DepthPipelineConfig;
+               p.key("max_disparities", &P::max_disparities, "", "most disparities searched (a multiple of 16)")
+                   .group("confidence", &P::confidence, "which matched pixels become points",
+                          [](Group<perception::ConfidenceConfig>& c) {
+                            using C = perception::ConfidenceConfig;
+                            c.key("min_range", &C::min_range, "m",
+                                  "nearer points are dropped (and set the disparities)")
+                                .key("min_texture", &C::min_texture, "", "mean |gradient| a pixel's block needs")
+                                .key("point_step", &C::point_step, "", "keep every step-th pixel along u and v");
+                          });
+             })
+      .group("sgbm", &St::sgbm, "OpenCV's StereoSGBM (its disparity count is the pipeline's)",
+             [](Group<perception::SgbmConfig>& m) {
+               using M = perception::SgbmConfig;
+               m.key("block_size", &M::block_size, "", "odd, 3 to 11")
+                   .key("uniqueness_ratio", &M::uniqueness_ratio, "", "percent margin of the best cost");
+             });
+}
+
 Node build() {
   Node root{"", "", "", {}, {}, {}, {}, {}, {}, {}};
   root.enter = [](void* p) { return p; };
@@ -246,7 +283,12 @@ Node build() {
                    .key("radius", &V::radius, "m", "the collision sphere and the certified clearance");
              })
       .group("explorer", &RunConfig::explorer, "the topological explorer (--method topo)", declareExplorer)
-      .group("dense", &RunConfig::dense, "the dense-grid baseline (--method dense)", declareDense);
+      .group("dense", &RunConfig::dense, "the dense-grid baseline (--method dense)", declareDense)
+      .group("depth", &RunConfig::depth, "where the planner's depth comes from (--depth)", [](Group<DepthConfig>& d) {
+        d.choice("source", &DepthConfig::source, {{"raycast", DepthKind::Raycast}, {"stereo", DepthKind::Stereo}},
+                 "ray-cast with range noise, or stereo on rendered fisheye images")
+            .group("stereo", &DepthConfig::stereo, "the stereo source", declareStereo);
+      });
   return root;
 }
 

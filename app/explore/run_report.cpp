@@ -58,6 +58,22 @@ nlohmann::json runRecordReport(const std::string& world, const std::string& meth
                        {"local_grid", rec.peak_memory.local_grid},
                        {"total_map", rec.peak_memory.total()}};
   j["trajectory"] = {{"max_speed", rec.max_speed}, {"max_acc", rec.max_acc}, {"min_clearance_m", rec.min_clearance_m}};
+  if (rec.depth.frames > 0) {
+    const double n = static_cast<double>(rec.depth.frames);
+    const perception::PixelCounts& c = rec.depth.counts;
+    const double px = static_cast<double>(std::max<std::size_t>(1, c.total()));
+    j["stereo_depth"] = {{"frames", rec.depth.frames},
+                         {"render_ms_per_frame", 1e3 * rec.depth.render_s / n},
+                         {"pipeline_ms_per_frame", 1e3 * rec.depth.pipeline_s / n},
+                         {"points_per_frame", rec.depth.points / n},
+                         {"pixel_fractions",
+                          {{"outside_view", double(c.outside_view) / px},
+                           {"no_match", double(c.no_match) / px},
+                           {"left_right", double(c.left_right) / px},
+                           {"low_texture", double(c.low_texture) / px},
+                           {"out_of_range", double(c.out_of_range) / px},
+                           {"kept", double(c.kept) / px}}}};
+  }
   return j;
 }
 

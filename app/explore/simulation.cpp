@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "omnitopo/sim/sensor.h"
 #include "omnitopo/sim/vehicle.h"
@@ -10,20 +11,21 @@ namespace omnitopo::explore {
 
 namespace {
 
-// The simulator behind the loop's two interfaces: its sensor captures each frame at the vehicle's true pose, and
+// The simulator behind the loop's two interfaces: its depth source captures each frame at the vehicle's true pose, and
 // its vehicle flies each command for one sensor period, checked against ground truth at every physics step.
 // Everything the report needs from the simulator's side (coverage, collisions, the flown motion) is kept here.
 class SimulatedDrone final : public harness::FrameSource, public harness::CommandSink {
  public:
   SimulatedDrone(const sim::World& world, const sim::GroundTruth& gt, sim::CoverageTracker& tracker,
-                 const RunConfig& cfg, const NodeCounts& counts, const ProgressFn& progress, RunRecord& rec)
+                 const RunConfig& cfg, std::unique_ptr<DepthSource> depth, const NodeCounts& counts,
+                 const ProgressFn& progress, RunRecord& rec)
       : gt_(gt),
         tracker_(tracker),
         cfg_(cfg),
         counts_(counts),
         progress_(progress),
         rec_(rec),
-        sensor_(cfg.sensor),
+        depth_(std::move(depth)),
         vehicle_(sim::VehicleConfig{cfg.vehicle.radius}, world.start),
         period_(cfg.sensor.periodS()),
         substeps_(std::max(1, static_cast<int>(std::ceil(period_ / cfg.sim.physics_step_s - 1e-9)))),
@@ -42,7 +44,7 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
     pose.translation() = vehicle_.position();
     t_ = t;
     ++frame_index_;
-    return sensor_.capture(gt_, pose, t, &tracker_);
+    return depth_->capture(gt_, pose, t, &tracker_);
   }
 
   harness::SinkVerdict send(const Frame&, const planner::Step& step) override {
@@ -80,6 +82,7 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
     rec_.coverage = tracker_.coverage();
     rec_.explored_volume_m3 = tracker_.exploredVolumeM3();
     rec_.reachable_volume_m3 = tracker_.reachableVolumeM3();
+    rec_.depth = depth_->stats();
     addProgress(rec_.sim_time_s);
   }
 
@@ -96,7 +99,7 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
   const NodeCounts& counts_;
   const ProgressFn& progress_;
   RunRecord& rec_;
-  sim::DepthSensor sensor_;
+  std::unique_ptr<DepthSource> depth_;
   sim::Vehicle vehicle_;
   const double period_;
   const int substeps_;
@@ -113,8 +116,10 @@ Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, 
                            planner::ExplorationPolicy& policy, const RunConfig& cfg, const NodeCounts& counts,
                            const ProgressFn& progress, harness::CommandSink* recorder) {
   if (Status s = cfg.validate(); !s) return s.error();
+  auto depth = makeDepthSource(cfg.depth, cfg.sensor);
+  if (!depth) return depth.error();
   RunRecord rec;
-  SimulatedDrone drone(world, gt, tracker, cfg, counts, progress, rec);
+  SimulatedDrone drone(world, gt, tracker, cfg, std::move(depth.value()), counts, progress, rec);
   auto loop = [&]() -> Result<harness::LoopRecord> {
     if (!recorder) return harness::runExplorationLoop(drone, policy, drone);
     harness::TeeSink tee(drone, *recorder);

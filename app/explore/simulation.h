@@ -43,6 +43,7 @@ struct RunRecord {
   double min_clearance_m = 0.0;                   ///< smallest ground-truth clearance of the vehicle centre, metres
   std::vector<ProgressRow> progress;
   std::vector<Vec3> flown;  ///< vehicle positions, one per frame
+  DepthStats depth;         ///< what the stereo depth source did (zero for ray-cast depth)
 };
 
 /// Per-iteration graph counts a progress row needs (waypoints, frontiers) from the policy, if it has them.

@@ -10,3 +10,6 @@ target_link_libraries(test_explore_cli PRIVATE nlohmann_json::nlohmann_json GTes
 target_compile_definitions(test_explore_cli PRIVATE OMNITOPO_EXE="$<TARGET_FILE:omnitopo>")
 add_dependencies(test_explore_cli omnitopo)
 gtest_discover_tests(test_explore_cli TEST_PREFIX "cli." PROPERTIES TIMEOUT 300)
+add_executable(test_stereo_depth test_stereo_depth.cpp)
+target_link_libraries(test_stereo_depth PRIVATE omnitopo_explore GTest::gtest_main)
+gtest_discover_tests(test_stereo_depth TEST_PREFIX "explore." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
