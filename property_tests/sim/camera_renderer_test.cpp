@@ -26,17 +26,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-/// A 6 x 6 x 3 m room with a pillar and a box (built once).
-const GroundTruth& room() {
-  static const GroundTruth gt = [] {
-    World w = test::closedRoom(Vec3(6, 6, 3));
-    w.cylinders.push_back(Cylinder{{4.0, 2.0}, 0.3, 0.0, 3.0});
-    w.boxes.push_back(Box{Vec3(1.0, 4.0, 0.0), Vec3(2.0, 5.0, 1.5)});
-    return GroundTruth::build(w).value();
-  }();
-  return gt;
-}
-
 double real(double lo, double hi) { return lo + (hi - lo) * *rc::gen::inRange(0, 10001) / 10000.0; }
 
 /// A small wide camera (Kannala-Brandt or MEI, 80 x 60, 150-220 degrees) at a random pose near the body.
@@ -96,8 +85,8 @@ RC_GTEST_PROP(CameraRenderer, everyPixelsRangeIsTheRayCastOfItsRay, ()) {
   cfg.max_range = real(2.0, 12.0);
   const CameraRenderer r = CameraRenderer::create(rig, cfg).value();
   const Eigen::Isometry3d T_W_B = genPose();
-  RC_PRE(!room().occupiedAt(T_W_B.translation()));
-  const RenderedFrame f = r.render(room(), T_W_B, 3);
+  RC_PRE(!test::furnishedRoom().occupiedAt(T_W_B.translation()));
+  const RenderedFrame f = r.render(test::furnishedRoom(), T_W_B, 3);
   RC_ASSERT(f.images.size() == 2u && f.range_m.size() == 2u);
   for (std::size_t c = 0; c < 2; ++c) {
     const perception::Camera& cam = rig.cameras[c];
@@ -114,7 +103,7 @@ RC_GTEST_PROP(CameraRenderer, everyPixelsRangeIsTheRayCastOfItsRay, ()) {
         }
         const Vec3 o = T_W_B * cam.T_B_C.translation();
         const Vec3 d = (T_W_B.linear() * cam.T_B_C.linear() * *ray).normalized();
-        const RayHit hit = room().castRay(o, d, cfg.max_range);
+        const RayHit hit = test::furnishedRoom().castRay(o, d, cfg.max_range);
         RC_ASSERT(std::abs(got - (hit.hit ? hit.range : 0.0)) < 1e-4);
       }
   }
@@ -133,10 +122,10 @@ TEST(CameraRenderer, aWallSquarelyInFrontIsAtItsDistanceAlongEveryRay) {
   const CameraRenderer r = CameraRenderer::create(rig, {}).value();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Vec3(2.5, 3.6, 2.0);
-  const RayHit axis = room().castRay(T.translation(), Vec3::UnitX(), 10.0);
+  const RayHit axis = test::furnishedRoom().castRay(T.translation(), Vec3::UnitX(), 10.0);
   ASSERT_TRUE(axis.hit);
-  EXPECT_NEAR(axis.range, 3.5, room().resolution());
-  const RenderedFrame f = r.render(room(), T, 0);
+  EXPECT_NEAR(axis.range, 3.5, test::furnishedRoom().resolution());
+  const RenderedFrame f = r.render(test::furnishedRoom(), T, 0);
   for (int v = 0; v < 48; ++v)
     for (int u = 0; u < 64; ++u) {
       const Vec3 ray = c.model->unproject(perception::Vec2(u, v)).value();
@@ -151,7 +140,8 @@ TEST(CameraRenderer, sameSeedSameFramesAndTheNoiseIsPerFrame) {
   const CameraRenderer a = CameraRenderer::create(rig, cfg).value(), b = CameraRenderer::create(rig, cfg).value();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Vec3(3.0, 2.5, 1.2);
-  const RenderedFrame fa = a.render(room(), T, 7), fb = b.render(room(), T, 7), fc = a.render(room(), T, 8);
+  const RenderedFrame fa = a.render(test::furnishedRoom(), T, 7), fb = b.render(test::furnishedRoom(), T, 7),
+                      fc = a.render(test::furnishedRoom(), T, 8);
   ASSERT_EQ(fa.images.size(), 4u);
   for (std::size_t c = 0; c < 4; ++c) {
     EXPECT_EQ(cv::norm(fa.images[c], fb.images[c], cv::NORM_INF), 0.0);
@@ -162,13 +152,13 @@ TEST(CameraRenderer, sameSeedSameFramesAndTheNoiseIsPerFrame) {
   // Without noise, frames differ only by pose: the same pose gives the same images whatever the frame.
   cfg.noise_sigma = 0.0;
   const CameraRenderer q = CameraRenderer::create(rig, cfg).value();
-  const RenderedFrame f7 = q.render(room(), T, 7), f8 = q.render(room(), T, 8);
+  const RenderedFrame f7 = q.render(test::furnishedRoom(), T, 7), f8 = q.render(test::furnishedRoom(), T, 8);
   for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(cv::norm(f7.images[c], f8.images[c], cv::NORM_INF), 0.0);
   // Another seed: other textures and exposures.
   cfg.seed = 2;
   const CameraRenderer s2 = CameraRenderer::create(rig, cfg).value();
   EXPECT_NE(s2.exposures()[0].gain, q.exposures()[0].gain);
-  EXPECT_GT(cv::norm(s2.render(room(), T, 7).images[0], f7.images[0], cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(s2.render(test::furnishedRoom(), T, 7).images[0], f7.images[0], cv::NORM_L1), 0.0);
 }
 
 // spec: RENDER-2
@@ -193,7 +183,7 @@ TEST(CameraRenderer, twoCamerasOnOneSpotDifferByTheirExposureAndTheNoiseHasItsSi
     const CameraRenderer r = CameraRenderer::create(rig, cfg).value();
     const Exposure e0 = r.exposures()[0], e1 = r.exposures()[1];
     EXPECT_NE(e0.gain, e1.gain);
-    const RenderedFrame f = r.render(room(), T, 0);
+    const RenderedFrame f = r.render(test::furnishedRoom(), T, 0);
     std::size_t compared = 0;
     for (int v = 0; v < 120; ++v)
       for (int u = 0; u < 160; ++u) {
@@ -208,7 +198,7 @@ TEST(CameraRenderer, twoCamerasOnOneSpotDifferByTheirExposureAndTheNoiseHasItsSi
   cfg.noise_sigma = 3.0;
   cfg.textureless_fraction = 1.0;
   const CameraRenderer r = CameraRenderer::create(rig, cfg).value();
-  const RenderedFrame f = r.render(room(), T, 5);
+  const RenderedFrame f = r.render(test::furnishedRoom(), T, 5);
   const Exposure e0 = r.exposures()[0], e1 = r.exposures()[1];
   double sum = 0.0, sum2 = 0.0;
   std::size_t n = 0;
@@ -276,20 +266,22 @@ RC_GTEST_PROP(CameraRenderer, patchesAreBareWithTheirProbabilityAndTexturedElsew
 TEST(CameraRenderer, theFaceARayEntersNamesTheSurface) {
   // From the room's middle along +x the ray enters the east wall's face x = 6 from below: axis 0, facing -x.
   const Vec3 o(3.0, 3.05, 1.45), d = Vec3::UnitX();
-  const RayHit hit = room().castRay(o, d, 10.0);
+  const RayHit hit = test::furnishedRoom().castRay(o, d, 10.0);
   ASSERT_TRUE(hit.hit);
-  const SurfacePoint q = CameraRenderer::surfaceAt(room(), o, d, hit.range, hit.cell);
+  const SurfacePoint q = CameraRenderer::surfaceAt(test::furnishedRoom(), o, d, hit.range, hit.cell);
   EXPECT_EQ(q.axis, 0);
   EXPECT_EQ(q.side, -1);
-  EXPECT_NEAR(room().origin().x() + static_cast<double>(q.plane) * room().resolution(), 6.0, 1e-9);
+  EXPECT_NEAR(test::furnishedRoom().origin().x() + static_cast<double>(q.plane) * test::furnishedRoom().resolution(),
+              6.0, 1e-9);
   EXPECT_NEAR(q.s, 3.05, 1e-9);
   EXPECT_NEAR(q.t, 1.45, 1e-9);
   // Straight down: the floor's top face, facing +z.
-  const RayHit down = room().castRay(o, -Vec3::UnitZ(), 10.0);
-  const SurfacePoint f = CameraRenderer::surfaceAt(room(), o, -Vec3::UnitZ(), down.range, down.cell);
+  const RayHit down = test::furnishedRoom().castRay(o, -Vec3::UnitZ(), 10.0);
+  const SurfacePoint f = CameraRenderer::surfaceAt(test::furnishedRoom(), o, -Vec3::UnitZ(), down.range, down.cell);
   EXPECT_EQ(f.axis, 2);
   EXPECT_EQ(f.side, 1);
-  EXPECT_NEAR(room().origin().z() + static_cast<double>(f.plane) * room().resolution(), 0.0, 1e-9);
+  EXPECT_NEAR(test::furnishedRoom().origin().z() + static_cast<double>(f.plane) * test::furnishedRoom().resolution(),
+              0.0, 1e-9);
 }
 
 // spec: RENDER-1 RENDER-3 STEREO-4
@@ -305,7 +297,7 @@ TEST(CameraRenderer, theStereoPipelineMeasuresTheRenderedRoom) {
   perception::SgbmMatcher sgbm(sc);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Vec3(3.0, 2.6, 1.3);
-  const RenderedFrame f = r.render(room(), T, 0);
+  const RenderedFrame f = r.render(test::furnishedRoom(), T, 0);
   const perception::DepthFrame d = pipe.process(f.images, sgbm);
   ASSERT_FALSE(d.degraded());
   std::vector<double> rel;
@@ -317,7 +309,7 @@ TEST(CameraRenderer, theStereoPipelineMeasuresTheRenderedRoom) {
         if (got == 0.0f) continue;
         const Vec3 o = T * p.c_left_B;
         const Vec3 dir = (T.linear() * p.R_B_V * p.rayV(u, v)).normalized();
-        const RayHit hit = room().castRay(o, dir, 10.0);
+        const RayHit hit = test::furnishedRoom().castRay(o, dir, 10.0);
         if (!hit.hit || hit.range < 0.5 || hit.range > 3.0) continue;
         rel.push_back(std::abs(got - hit.range) / hit.range);
       }

@@ -12,17 +12,6 @@
 namespace omnitopo::sim {
 namespace {
 
-/// A 6 x 6 x 3 m room with a pillar and a box, shared by the tests (built once).
-const GroundTruth& room() {
-  static const GroundTruth gt = [] {
-    World w = test::closedRoom(Vec3(6, 6, 3));
-    w.cylinders.push_back(Cylinder{{4.0, 2.0}, 0.3, 0.0, 3.0});
-    w.boxes.push_back(Box{Vec3(1.0, 4.0, 0.0), Vec3(2.0, 5.0, 1.5)});
-    return GroundTruth::build(w).value();
-  }();
-  return gt;
-}
-
 Eigen::Isometry3d randomPose() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() =
@@ -68,7 +57,7 @@ RC_GTEST_PROP(SimSensor, noPointBeyondDmaxOrInsideTheCutOff, ()) {
   cfg.seed = *rc::gen::arbitrary<std::uint64_t>();
   cfg.outlier_fraction = 0.05;
   DepthSensor sensor(cfg);
-  const Frame f = sensor.capture(room(), randomPose(), 0.0);
+  const Frame f = sensor.capture(test::furnishedRoom(), randomPose(), 0.0);
   RC_ASSERT(!f.points_B.empty());
   for (const Point3f& p : f.points_B) {
     RC_ASSERT(p.norm() <= cfg.d_max + 1e-5);
@@ -79,17 +68,18 @@ RC_GTEST_PROP(SimSensor, noPointBeyondDmaxOrInsideTheCutOff, ()) {
 // spec: SIM-5
 RC_GTEST_PROP(SimSensor, noiseFreePointsLieOnOccupiedCells, ()) {
   const Eigen::Isometry3d T = randomPose();
-  if (!room().isSphereFree(T.translation(), 0.0)) RC_DISCARD("pose inside an obstacle");
+  if (!test::furnishedRoom().isSphereFree(T.translation(), 0.0)) RC_DISCARD("pose inside an obstacle");
   DepthSensor sensor(noiseFree());
-  const Frame f = sensor.capture(room(), T, 0.0);
+  const Frame f = sensor.capture(test::furnishedRoom(), T, 0.0);
   RC_ASSERT(f.T_W_B.isApprox(T));
   for (const Point3f& p_B : f.points_B) {
     const Vec3 p_W = T * p_B.cast<double>();
     const Vec3 d_W = (p_W - T.translation()).normalized();
     // The point is where the ray enters an occupied cell: on the surface of an occupied cube (to float
     // precision), and the ray up to it is free.
-    RC_ASSERT(!room().isSphereFree(p_W, 1e-4));
-    RC_ASSERT(!room().castRay(T.translation(), d_W, std::max(0.0, (p_W - T.translation()).norm() - 1e-4)).hit);
+    RC_ASSERT(!test::furnishedRoom().isSphereFree(p_W, 1e-4));
+    RC_ASSERT(
+        !test::furnishedRoom().castRay(T.translation(), d_W, std::max(0.0, (p_W - T.translation()).norm() - 1e-4)).hit);
     (void)d_W;
   }
 }
@@ -103,8 +93,8 @@ TEST(SimSensor, pointsAreInTheBodyFrame) {
   Eigen::Isometry3d T1 = T0;
   T1.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
   DepthSensor s0(noiseFree()), s1(noiseFree());
-  const Frame f0 = s0.capture(room(), T0, 0.0);
-  const Frame f1 = s1.capture(room(), T1, 0.0);
+  const Frame f0 = s0.capture(test::furnishedRoom(), T0, 0.0);
+  const Frame f1 = s1.capture(test::furnishedRoom(), T1, 0.0);
   ASSERT_EQ(f0.points_B.size(), f1.points_B.size());
   // Ray (azimuth a, elevation e) of the yawed body sees what ray (a + 90 deg, e) of the unrotated body sees.
   const std::size_t n_el = 61, shift = 45 * n_el;
@@ -132,9 +122,9 @@ TEST(SimSensor, sameSeedSameFramesBitForBit) {
   bool differs = false;
   for (int i = 0; i < 5; ++i) {
     T.translation() = Vec3(2.0 + 0.3 * i, 3.0, 1.5);
-    const Frame fa = a.capture(room(), T, 0.1 * i);
-    const Frame fb = b.capture(room(), T, 0.1 * i);
-    const Frame fc = c.capture(room(), T, 0.1 * i);
+    const Frame fa = a.capture(test::furnishedRoom(), T, 0.1 * i);
+    const Frame fb = b.capture(test::furnishedRoom(), T, 0.1 * i);
+    const Frame fc = c.capture(test::furnishedRoom(), T, 0.1 * i);
     ASSERT_EQ(fa.points_B.size(), fb.points_B.size());
     EXPECT_EQ(0, std::memcmp(fa.points_B.data(), fb.points_B.data(), fa.points_B.size() * sizeof(Point3f)));
     EXPECT_TRUE(fa.T_W_B.matrix() == fb.T_W_B.matrix());
@@ -157,7 +147,7 @@ TEST(SimSensor, noiseLevelAndDropoutsAsConfigured) {
   const int frames = 400;
   DepthSensor s(cfg);
   for (int i = 0; i < frames; ++i)
-    for (const Point3f& p : s.capture(room(), T, 0).points_B)
+    for (const Point3f& p : s.capture(test::furnishedRoom(), T, 0).points_B)
       if (std::abs(p.y()) < 1e-6 && std::abs(p.z()) < 1e-6 && p.x() > 0) {
         const double e = p.x() - 3.0;
         sum += e;
@@ -172,9 +162,9 @@ TEST(SimSensor, noiseLevelAndDropoutsAsConfigured) {
   cfg.range_noise_k = 0.0;
   DepthSensor d(cfg);
   const std::size_t rays = d.directionsB().size();
-  ASSERT_EQ(DepthSensor(noiseFree()).capture(room(), T, 0).points_B.size(), rays);
+  ASSERT_EQ(DepthSensor(noiseFree()).capture(test::furnishedRoom(), T, 0).points_B.size(), rays);
   std::size_t points = 0;
-  for (int i = 0; i < 100; ++i) points += d.capture(room(), T, 0).points_B.size();
+  for (int i = 0; i < 100; ++i) points += d.capture(test::furnishedRoom(), T, 0).points_B.size();
   EXPECT_NEAR(1.0 - static_cast<double>(points) / (100.0 * static_cast<double>(rays)), cfg.dropout_fraction, 0.002);
 }
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "omnitopo/sim/ground_truth.h"
 #include "omnitopo/sim/world.h"
 
 namespace omnitopo::sim::test {
@@ -43,6 +44,17 @@ inline World closedRoom(const Vec3& size) {
     w.boxes.push_back(hi);
   }
   return w;
+}
+
+/// The ground truth of a 6 x 6 x 3 m closed room with a pillar and a box (built once, shared by the tests).
+inline const GroundTruth& furnishedRoom() {
+  static const GroundTruth gt = [] {
+    World w = closedRoom(Vec3(6, 6, 3));
+    w.cylinders.push_back(Cylinder{{4.0, 2.0}, 0.3, 0.0, 3.0});
+    w.boxes.push_back(Box{Vec3(1.0, 4.0, 0.0), Vec3(2.0, 5.0, 1.5)});
+    return GroundTruth::build(w).value();
+  }();
+  return gt;
 }
 
 }  // namespace omnitopo::sim::test
