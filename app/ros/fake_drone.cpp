@@ -201,8 +201,10 @@ int main(int argc, char** argv) {
   const int substeps = std::max(1, static_cast<int>(std::lround(sim.sensorPeriodS() / dt)));
   std::size_t odometry = 0, clouds = 0;
   std::string end = "time out";
-  const ros::WallTime wall_start = ros::WallTime::now();
-  const auto pace_start = std::chrono::steady_clock::now();
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto wallSeconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
   double t = 0.0;
   double end_at = std::numeric_limits<double>::infinity();
   bool injected = false, odometry_on = true, clouds_on = true;
@@ -260,8 +262,7 @@ int main(int argc, char** argv) {
     tf_pub.publish(tf);
     ++odometry;
     if (k % (200 * substeps) == 0)
-      ROS_INFO("fake_drone: sim %.0f s, wall %.0f s, coverage %.1f %%", t, (ros::WallTime::now() - wall_start).toSec(),
-               100.0 * sim.coverage());
+      ROS_INFO("fake_drone: sim %.0f s, wall %.0f s, coverage %.1f %%", t, wallSeconds(), 100.0 * sim.coverage());
     if (k % substeps == 0 && clouds_on) {
       cloud_pub.publish(omnitopo::harness::ros1::cloudOf(sim.capture(t), clk.clock, bad_frame ? "camera" : "body"));
       ++clouds;
@@ -271,7 +272,7 @@ int main(int argc, char** argv) {
     // Pace: sim time runs rate_factor times faster than the wall clock. On the steady clock, whose sleep_until
     // returns at once for a time already past: a ros::WallDuration that turned negative between a check and its
     // sleep() slept for ~2^32 s (its seconds go to nanosleep as unsigned) and through SIGINT, a hang CI met.
-    std::this_thread::sleep_until(pace_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+    std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                    std::chrono::duration<double>((t + dt) / rate_factor)));
     {
       std::lock_guard<std::mutex> lock(inbox.m);
@@ -289,7 +290,7 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(inbox.m);
     inbox.vehicle = sim.position();
   }
-  const double wall = (ros::WallTime::now() - wall_start).toSec();
+  const double wall = wallSeconds();
   nlohmann::json r;
   {
     std::lock_guard<std::mutex> lock(inbox.m);
