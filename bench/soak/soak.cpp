@@ -3,7 +3,6 @@
 // so any drift between the first and the last is the process's: memory kept (peak and current RSS after each
 // run) and time per iteration (median of each run). Prints both at the start and the end and their ratio;
 // asserts nothing (figures, not timed tests).
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -12,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "omnitopo/app/bench/method_run.h"
+#include "omnitopo/app/explore/run_report.h"
 #include "omnitopo/app/explore/simulation.h"
 #include "omnitopo/harness/clock.h"
 #include "omnitopo/planner/explorer.h"
@@ -25,12 +25,6 @@ long procStatusKb(const char* field) {
   while (std::getline(in, line))
     if (line.rfind(key, 0) == 0) return std::stol(line.substr(key.size()));
   return -1;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
 }
 
 struct RunFigures {
@@ -74,7 +68,8 @@ int main(int argc, char** argv) {
     std::vector<double> ms;
     ms.reserve(rec.timings.size());
     for (const planner::IterationTiming& t : rec.timings) ms.push_back(t.total_ms);
-    RunFigures f{rec.iterations, median(ms), rec.coverage, procStatusKb("VmRSS"), procStatusKb("VmHWM")};
+    RunFigures f{rec.iterations, explore::summarise(ms).median, rec.coverage, procStatusKb("VmRSS"),
+                 procStatusKb("VmHWM")};
     runs.push_back(f);
     total += f.iterations;
     std::printf(
