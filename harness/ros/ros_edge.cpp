@@ -1,5 +1,4 @@
 #include "omnitopo/harness/ros/ros_edge.h"
-#include "omnitopo/harness/clock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +9,8 @@
 #include <quadrotor_msgs/PositionCommand.h>
 #include <std_msgs/String.h>
 #include <visualization_msgs/MarkerArray.h>
+
+#include "omnitopo/harness/clock.h"
 
 namespace omnitopo::harness::ros1 {
 
