@@ -1,6 +1,7 @@
 #pragma once
 // Field readers shared by the calibration parsers: every error names the source, line and column (1-based)
-// and the field; internal to perception/.
+// and the field; internal to perception/, except loadYaml, which every YAML reader of the project uses
+// (calibrations, world files in sim/, run configs in app/explore/).
 
 #include <cstddef>
 #include <initializer_list>
@@ -20,7 +21,8 @@ struct ParseError {
   Error error;
 };
 
-/// Parses YAML text into a document: refuses more than max_bytes and brackets nested deeper than 64.
+/// Parses YAML text into a document: refuses more than max_bytes and brackets nested deeper than 64 (they
+/// exhaust yaml-cpp's stack); a syntax error is an Error at "source:line:column".
 Result<YAML::Node> loadYaml(std::string_view text, const std::string& source, std::size_t max_bytes);
 
 /// True when v is a whole number in [lo, hi]; checked before v is cast to an integer type (a cast out of

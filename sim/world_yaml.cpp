@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "omnitopo/perception/yaml_fields.h"
 #include "omnitopo/sim/pcd.h"
 #include "omnitopo/sim/stl.h"
 
@@ -201,22 +202,6 @@ class Parser {
   std::vector<std::string> cylinder_marks_;
 };
 
-/// Deeply nested flow collections exhaust the stack of some YAML parsers; no world file needs more than 8.
-bool flowTooDeep(std::string_view text, std::size_t& offset) {
-  int depth = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '[' || text[i] == '{') {
-      if (++depth > 64) {
-        offset = i;
-        return true;
-      }
-    } else if ((text[i] == ']' || text[i] == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 Status WorldLoadConfig::validate() const {
@@ -230,19 +215,10 @@ Status WorldLoadConfig::validate() const {
 Result<World> parseWorld(std::string_view yaml_text, const std::string& source, const std::string& base_dir,
                          const WorldLoadConfig& cfg) {
   if (Status s = cfg.validate(); !s) return s.error();
-  if (yaml_text.size() > cfg.max_yaml_bytes)
-    return Error{"world file too large (" + std::to_string(yaml_text.size()) + " bytes)", source};
-  if (std::size_t offset = 0; flowTooDeep(yaml_text, offset))
-    return Error{"malformed YAML: brackets nested more than 64 deep (byte " + std::to_string(offset) + ")", source};
-  YAML::Node root;
+  Result<YAML::Node> root = perception::detail::loadYaml(yaml_text, source, cfg.max_yaml_bytes);
+  if (!root) return root.error();
   try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    return Error{"malformed YAML: " + e.msg,
-                 source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1)};
-  }
-  try {
-    return Parser(source, base_dir, cfg).parse(root);
+    return Parser(source, base_dir, cfg).parse(root.value());
   } catch (const ParseError& e) {
     return e.error;
   } catch (const YAML::Exception& e) {

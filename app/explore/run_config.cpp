@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "omnitopo/app/explore/config_tree.h"
+#include "omnitopo/perception/yaml_fields.h"
 
 namespace omnitopo::explore {
 
@@ -28,6 +29,10 @@ void RunConfig::setSeed(std::uint64_t seed) {
 }
 
 namespace {
+
+/// A run config is a page of keys; anything this large is not one.
+constexpr std::size_t kMaxRunConfigBytes = std::size_t{1} << 20;
+
 // A part's error with the part's key in front of its field, unless it names the part already.
 Status within(const std::string& part, Status s) {
   if (s) return s;
@@ -141,7 +146,8 @@ struct Reader {
 
   std::optional<Error> read(const Node& group, const YAML::Node& map, void* object, const std::string& path) {
     for (const auto& kv : map) {
-      const std::string name = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) return Error{"keys must be plain words", at(kv.first.Mark(), path)};
+      const std::string name = kv.first.Scalar();
       const std::string key = joinPath(path, name);
       const auto it =
           std::find_if(group.children.begin(), group.children.end(), [&](const Node& c) { return c.name == name; });
@@ -202,12 +208,9 @@ nlohmann::json groupJson(const Node& group, const void* object) {
 }  // namespace
 
 Result<RunConfig> parseRunConfig(const std::string& yaml_text, const std::string& source, RunConfig cfg) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    return Error{"malformed YAML: " + e.msg, source + ":" + std::to_string(e.mark.line + 1)};
-  }
+  Result<YAML::Node> loaded = perception::detail::loadYaml(yaml_text, source, kMaxRunConfigBytes);
+  if (!loaded) return loaded.error();
+  const YAML::Node& root = loaded.value();
   Reader reader{source, {}};
   if (!root.IsNull()) {
     if (!root.IsMap()) return Error{"the config must be a mapping of sections", source};

@@ -65,6 +65,25 @@ RC_GTEST_PROP(SimSensor, noPointBeyondDmaxOrInsideTheCutOff, ()) {
   }
 }
 
+// The sensor's ray that returned p_B: its azimuth and elevation snapped to the grid (the float point is off its
+// ray by ~1e-7 rad, the grid step is 2 deg). The ray is taken from the grid, never rebuilt from the point: a
+// direction rebuilt from a float point and cast at a grazing surface hits up to millimetres before it.
+Vec3 rayOf(const Point3f& p_B, const SensorConfig& cfg, const std::vector<Vec3>& dirs) {
+  const int n_az = static_cast<int>(std::lround(360.0 / cfg.azimuth_step_deg));
+  const int n_el =
+      static_cast<int>(std::lround((cfg.elevation_max_deg - cfg.elevation_min_deg) / cfg.elevation_step_deg)) + 1;
+  const Vec3 p = p_B.cast<double>();
+  const double az_deg = std::atan2(p.y(), p.x()) * 180.0 / M_PI;
+  const double el_deg = std::asin(std::clamp(p.z() / p.norm(), -1.0, 1.0)) * 180.0 / M_PI;
+  const int a = static_cast<int>((std::lround(az_deg / cfg.azimuth_step_deg) % n_az + n_az) % n_az);
+  const int e = static_cast<int>(std::lround((el_deg - cfg.elevation_min_deg) / cfg.elevation_step_deg));
+  RC_ASSERT(e >= 0);
+  RC_ASSERT(e < n_el);
+  const Vec3 d_B = dirs[static_cast<std::size_t>(a) * static_cast<std::size_t>(n_el) + static_cast<std::size_t>(e)];
+  RC_ASSERT(d_B.dot(p.normalized()) > 1.0 - 1e-9);
+  return d_B;
+}
+
 // spec: SIM-5
 RC_GTEST_PROP(SimSensor, noiseFreePointsLieOnOccupiedCells, ()) {
   const Eigen::Isometry3d T = randomPose();
@@ -72,15 +91,17 @@ RC_GTEST_PROP(SimSensor, noiseFreePointsLieOnOccupiedCells, ()) {
   DepthSensor sensor(noiseFree());
   const Frame f = sensor.capture(test::furnishedRoom(), T, 0.0);
   RC_ASSERT(f.T_W_B.isApprox(T));
+  const std::vector<Vec3> dirs = rayDirections(sensor.config());
   for (const Point3f& p_B : f.points_B) {
     const Vec3 p_W = T * p_B.cast<double>();
-    const Vec3 d_W = (p_W - T.translation()).normalized();
-    // The point is where the ray enters an occupied cell: on the surface of an occupied cube (to float
-    // precision), and the ray up to it is free.
+    // The point is where its ray enters an occupied cell: on the surface of an occupied cube (to float
+    // precision), and the ray's first hit is at the point's range (to float precision).
     RC_ASSERT(!test::furnishedRoom().isSphereFree(p_W, 1e-4));
-    RC_ASSERT(
-        !test::furnishedRoom().castRay(T.translation(), d_W, std::max(0.0, (p_W - T.translation()).norm() - 1e-4)).hit);
-    (void)d_W;
+    const Vec3 d_W = (T.linear() * rayOf(p_B, sensor.config(), dirs)).normalized();
+    const RayHit hit = test::furnishedRoom().castRay(T.translation(), d_W, sensor.config().d_max);
+    RC_ASSERT(hit.hit);
+    const double range = p_B.cast<double>().norm();
+    RC_ASSERT(std::abs(hit.range - range) <= 1e-6 * std::max(1.0, range));
   }
 }
 

@@ -59,6 +59,16 @@ TEST(RunConfig, overridesAndErrorsWithLines) {
   EXPECT_EQ(type.error().where, "c.yaml:2: sim.max_sim_time_s");
   auto malformed = explore::parseRunConfig("sim: [1, 2\n", "c.yaml");
   EXPECT_FALSE(malformed.ok());
+  // A key that is a sequence, a mapping or an alias of one is an error at its place, never a thrown exception.
+  for (const char* text : {"explorer:\n  [a, b]: 1\n", "sensor:\n  d_max: 5\nexplorer:\n  ? {a: 1}\n  : 2\n",
+                           "explorer: &a\n  reach_radius: 0.3\nsensor:\n  *a : 3\n"}) {
+    auto key = explore::parseRunConfig(text, "c.yaml");
+    ASSERT_FALSE(key.ok()) << text;
+    EXPECT_NE(key.error().message.find("plain words"), std::string::npos) << key.error().describe();
+  }
+  EXPECT_EQ(explore::parseRunConfig("explorer:\n  [a, b]: 1\n", "c.yaml").error().where, "c.yaml:2: explorer");
+  auto deep = explore::parseRunConfig("sim: " + std::string(100, '[') + std::string(100, ']') + "\n", "c.yaml");
+  EXPECT_NE(deep.error().message.find("nested more than 64"), std::string::npos) << deep.error().describe();
   auto choice = explore::parseRunConfig("explorer:\n  graph:\n    frontier:\n      placement: somewhere\n", "c.yaml");
   EXPECT_NE(choice.error().message.find("clearance"), std::string::npos);
   EXPECT_EQ(choice.error().where, "c.yaml:4: explorer.graph.frontier.placement");

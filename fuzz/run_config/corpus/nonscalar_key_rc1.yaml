@@ -1,0 +1,2 @@
+explorer:
+  [a, b]: 1
