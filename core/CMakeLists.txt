@@ -6,7 +6,9 @@ add_library(omnitopo_core STATIC
   visibility.cpp
   frontier.cpp
   spatial_hash.cpp
+  state_bytes.cpp
   topo_graph.cpp
+  topo_graph_state.cpp
 )
 target_link_libraries(omnitopo_core PUBLIC Eigen3::Eigen)
 target_include_directories(omnitopo_core PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>

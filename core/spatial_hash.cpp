@@ -67,4 +67,45 @@ bool SpatialHash::operator==(const SpatialHash& other) const {
   return true;
 }
 
+void SpatialHash::saveState(StateWriter& out) const {
+  out.u64(cells_.bucket_count());
+  out.u64(cells_.size());
+  for (const auto& [key, ids] : cells_) {
+    out.u64(static_cast<std::uint64_t>(key.x));
+    out.u64(static_cast<std::uint64_t>(key.y));
+    out.u64(static_cast<std::uint64_t>(key.z));
+    out.vector(ids, [](StateWriter& w, NodeId id) { w.id(id); });
+  }
+}
+
+void SpatialHash::loadState(StateReader& in) {
+  cells_.clear();
+  size_ = 0;
+  const std::uint64_t buckets = in.u64("index.buckets"), cells = in.u64("index.cells");
+  if (!in.ok()) return;
+  // The bucket count is restored because bytes() counts it; a key takes 24 bytes and its ids 16 more.
+  if (cells > in.remaining() / 40) return in.truncated(cells, 40, "index.cells");
+  if (!in.spend(buckets, sizeof(void*)) || cells > buckets)
+    return in.failAt("an index of " + std::to_string(cells) + " cells in " + std::to_string(buckets) +
+                         " buckets does not fit",
+                     "index");
+  cells_.rehash(static_cast<std::size_t>(buckets));
+  for (std::uint64_t c = 0; c < cells && in.ok(); ++c) {
+    Key key{};
+    key.x = static_cast<std::int64_t>(in.u64("index.key"));
+    key.y = static_cast<std::int64_t>(in.u64("index.key"));
+    key.z = static_cast<std::int64_t>(in.u64("index.key"));
+    std::vector<NodeId> ids;
+    in.vector(ids, "index.ids", 4, [](StateReader& r, NodeId& id) { id = r.id("index.id"); });
+    if (!in.ok()) break;
+    if (ids.empty()) return in.failAt("an index cell holds no id", "index.ids");
+    size_ += ids.size();
+    if (!cells_.emplace(key, std::move(ids)).second) return in.failAt("an index cell appears twice", "index.key");
+  }
+  if (!in.ok()) {
+    cells_.clear();
+    size_ = 0;
+  }
+}
+
 }  // namespace omnitopo

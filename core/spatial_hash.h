@@ -10,6 +10,7 @@
 
 #include "omnitopo/core/frame.h"
 #include "omnitopo/core/node_id.h"
+#include "omnitopo/core/state_bytes.h"
 
 namespace omnitopo {
 
@@ -33,6 +34,11 @@ class SpatialHash {
   std::size_t bytes() const;
   /// Same cell size and the same ids in every cell, whatever their order of insertion within a cell.
   bool operator==(const SpatialHash& other) const;
+  /// Its state for a checkpoint: the bucket count, then each cell's key and ids with their capacity.
+  void saveState(StateWriter& out) const;
+  /// Replaces the contents with saveState's bytes (the cell size stays this one's); on a fault the reader holds
+  /// the error and the hash is empty.
+  void loadState(StateReader& in);
 
  private:
   struct Key {

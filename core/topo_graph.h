@@ -13,6 +13,7 @@
 #include "omnitopo/core/node_id.h"
 #include "omnitopo/core/packed_descriptor.h"
 #include "omnitopo/core/spatial_hash.h"
+#include "omnitopo/core/state_bytes.h"
 #include "omnitopo/core/visibility.h"
 
 namespace omnitopo {
@@ -190,7 +191,17 @@ class TopoGraph {
   /// Structural equality: the same nodes, edges, counts and index (neither config() nor revision() is compared).
   bool operator==(const TopoGraph& other) const;
 
+  /// Its state for a checkpoint (CKPT-3): every node slot (removed ones included) with its type, position,
+  /// descriptor, edges, parent and capacities, the start, the last waypoint, the revision and the spatial index.
+  /// The config is not written: the reader is given it.
+  void saveState(StateWriter& out) const;
+  /// The graph saveState wrote, made with cfg. Error (the node and the clause named) when the bytes are cut short
+  /// or do not make a graph that keeps GRAPH-1 .. GRAPH-9 under cfg (CKPT-3).
+  static Result<TopoGraph> loadState(StateReader& in, const GraphConfig& cfg);
+
  private:
+  // The invariants of checkInvariants as an Error instead of a contract failure, for bytes from outside.
+  Status checkLoaded() const;
   explicit TopoGraph(const GraphConfig& cfg);
   Status checkDescriptor(const Descriptor& D, const char* where) const;
   Status checkPosition(const Vec3& p, const char* where) const;

@@ -14,9 +14,10 @@ SinkVerdict TeeSink::send(const Frame& frame, const planner::Step& step) {
   return a == SinkVerdict::Stop || b == SinkVerdict::Stop ? SinkVerdict::Stop : SinkVerdict::Continue;
 }
 
-Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationPolicy& policy, CommandSink& sink) {
-  LoopRecord rec;
-  for (std::size_t frame_index = 0;; ++frame_index) {
+Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationPolicy& policy, CommandSink& sink,
+                                      LoopRecord resumed, const BetweenFrames& between) {
+  LoopRecord rec = std::move(resumed);
+  for (std::size_t frame_index = rec.iterations;; ++frame_index) {
     std::optional<Frame> frame = source.next();
     if (!frame) break;
     const std::string at = "frame " + std::to_string(frame_index);
@@ -41,6 +42,7 @@ Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationP
       break;
     }
     if (verdict == SinkVerdict::Stop) break;
+    if (between && between(rec) == SinkVerdict::Stop) break;
   }
   return rec;
 }

@@ -4,6 +4,7 @@
 // setpoint publishers, a bag). The loop, its record and its timings are the same code whatever the source and sink.
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -54,9 +55,16 @@ struct LoopRecord {
   planner::MapMemory peak_memory;                 ///< largest over the run, per field
 };
 
+/// Called between two frames, after the sink took a step that did not end the loop, with the record so far (a
+/// checkpoint is taken there, CKPT-3); Stop ends the loop as if the process had been interrupted.
+using BetweenFrames = std::function<SinkVerdict(const LoopRecord& so_far)>;
+
 /// Runs the policy on the source's frames until it finishes, the source ends or the sink stops the loop. Error
 /// when the policy rejects a frame (its `where` names the frame's index in the loop), and in a build with the
 /// report contract policy when a contract fails inside the policy (HARN-4: `where` also names the clause).
-Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationPolicy& policy, CommandSink& sink);
+/// resumed: the record of the frames flown before a checkpoint (the loop goes on from its iteration count);
+/// between, when given, is called between every two frames.
+Result<LoopRecord> runExplorationLoop(FrameSource& source, planner::ExplorationPolicy& policy, CommandSink& sink,
+                                      LoopRecord resumed = {}, const BetweenFrames& between = {});
 
 }  // namespace omnitopo::harness

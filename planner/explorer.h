@@ -43,6 +43,13 @@ class Explorer : public ExplorationPolicy {
   const ExplorerConfig& config() const { return cfg_; }
   /// The vehicle's limits, as given to create().
   const VehicleLimits& limits() const { return limits_; }
+  /// Everything a later step() reads, for a checkpoint (CKPT-3): the phase, target, counters, streaks, stats,
+  /// the graph and the motion (its trajectory and local planner). The config is not written.
+  void saveState(StateWriter& out) const;
+  /// Replaces the state of this explorer (created with the config the saved one had) with saveState's bytes.
+  /// Error naming the field when the bytes are cut short or inconsistent (a target that is not a live frontier);
+  /// the explorer is then unchanged.
+  Status loadState(StateReader& in);
 
  private:
   Explorer(const ExplorerConfig& cfg, const VehicleLimits& limits, TopoGraph graph, std::unique_ptr<Motion> motion,

@@ -29,6 +29,8 @@ class FollowerMotion final : public Motion {
   void refine(const Frame& frame, double t, Step& out, ExplorerStats& stats) override;
   Vec3 reachable(const Vec3& p_W) const override { return p_W; }
   std::size_t bytes() const override;
+  void saveState(StateWriter& out) const override;
+  void loadState(StateReader& in) override;
 
  private:
   ExplorerConfig cfg_;

@@ -24,6 +24,18 @@ void EdgeSet::insert(NodeId a, NodeId b) {
   if (it == keys_.end() || *it != k) keys_.insert(it, k);
 }
 
+void EdgeSet::saveState(StateWriter& out) const {
+  out.vector(keys_, [](StateWriter& w, std::uint64_t k) { w.u64(k); });
+}
+
+void EdgeSet::loadState(StateReader& in) {
+  in.vector(keys_, "blocked_edges", 8, [](StateReader& r, std::uint64_t& k) { k = r.u64("blocked_edges.key"); });
+  if (in.ok() && std::adjacent_find(keys_.begin(), keys_.end(), std::greater_equal<>()) != keys_.end()) {
+    in.failAt("blocked edges must be ascending and distinct", "blocked_edges");
+    keys_.clear();
+  }
+}
+
 bool EdgeSet::contains(NodeId a, NodeId b) const {
   return !keys_.empty() && std::binary_search(keys_.begin(), keys_.end(), key(a, b));
 }

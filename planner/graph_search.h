@@ -28,6 +28,10 @@ class EdgeSet {
   std::size_t size() const { return keys_.size(); }
   /// Bytes held by the keys (capacity).
   std::size_t bytes() const { return keys_.capacity() * sizeof(std::uint64_t); }
+  /// Its keys with their capacity, for a checkpoint (CKPT-3).
+  void saveState(StateWriter& out) const;
+  /// Replaces the keys with saveState's; a fault (cut short, keys not ascending) is left in the reader.
+  void loadState(StateReader& in);
 
  private:
   static std::uint64_t key(NodeId a, NodeId b);

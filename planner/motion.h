@@ -57,6 +57,10 @@ class Motion {
   virtual Vec3 reachable(const Vec3& p_W) const = 0;
   /// Bytes held: the trajectory, the path, the local planner's grid.
   virtual std::size_t bytes() const = 0;
+  /// Its state for a checkpoint (CKPT-3): the trajectory, then what the motion keeps between frames.
+  virtual void saveState(StateWriter& out) const;
+  /// Replaces its state with saveState's bytes (a motion made from the same config); faults are left in the reader.
+  virtual void loadState(StateReader& in);
 
   /// Brakes at a_max from the state at t along the direction of motion (EXPL-4).
   void brake(double t);

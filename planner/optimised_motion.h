@@ -30,6 +30,8 @@ class OptimisedMotion final : public Motion {
   void refine(const Frame& frame, double t, Step& out, ExplorerStats& stats) override;
   Vec3 reachable(const Vec3& p_W) const override;
   std::size_t bytes() const override;
+  void saveState(StateWriter& out) const override;
+  void loadState(StateReader& in) override;
 
  private:
   // One local planner call from the commanded state along the rest of the guide; counts it and its certificate.

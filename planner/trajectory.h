@@ -9,6 +9,7 @@
 
 #include "omnitopo/core/frame.h"
 #include "omnitopo/core/result.h"
+#include "omnitopo/core/state_bytes.h"
 
 namespace omnitopo::planner {
 
@@ -87,6 +88,10 @@ class Trajectory {
   double length() const;
   /// Bytes held by the arcs and pieces (capacities).
   std::size_t bytes() const { return arcs_.capacity() * sizeof(Arc) + pieces_.capacity() * sizeof(PolyPiece); }
+  /// Its exact state for a checkpoint (CKPT-3): start, arcs and pieces with their capacities.
+  void saveState(StateWriter& out) const;
+  /// Replaces it with saveState's bytes; a fault (cut short, a value not finite) is left in the reader.
+  void loadState(StateReader& in);
 
  private:
   const Arc* arcAt(double t) const;

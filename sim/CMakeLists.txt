@@ -9,6 +9,7 @@ add_library(omnitopo_sim STATIC
   ground_truth.cpp
   pcd.cpp
   sensor.cpp
+  sim_state.cpp
   stl.cpp
   vehicle.cpp
   world.cpp

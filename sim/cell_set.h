@@ -30,6 +30,19 @@ class CellSet {
   std::size_t count() const noexcept { return count_; }
   /// Bytes held (capacity).
   std::size_t memoryBytes() const noexcept { return bits_.capacity() * sizeof(std::uint64_t); }
+  /// The 64-bit words, cell i in bit i % 64 of word i / 64.
+  const std::vector<std::uint64_t>& words() const noexcept { return bits_; }
+  /// The set over n cells with these words ((n + 63) / 64 of them, no bit at or above n set); false otherwise.
+  bool assignWords(std::size_t n, std::vector<std::uint64_t> words) {
+    if (words.size() != (n + 63) / 64 || (n % 64 != 0 && !words.empty() && (words.back() >> (n % 64)) != 0))
+      return false;
+    std::size_t count = 0;
+    for (const std::uint64_t w : words) count += static_cast<std::size_t>(__builtin_popcountll(w));
+    bits_ = std::move(words);
+    size_ = n;
+    count_ = count;
+    return true;
+  }
 
  private:
   std::vector<std::uint64_t> bits_;

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "omnitopo/core/result.h"
+#include "omnitopo/core/state_bytes.h"
 #include "omnitopo/sim/cell_set.h"
 #include "omnitopo/sim/ground_truth.h"
 
@@ -57,6 +58,11 @@ class CoverageTracker {
   const CellSet& observed() const noexcept { return observed_; }
   /// Bytes held (capacity): observed and reachable sets.
   std::size_t memoryBytes() const noexcept { return observed_.memoryBytes() + reachable_.memoryBytes(); }
+  /// The observed cells for a checkpoint (CKPT-3); the reachable set is computed again from the world.
+  void saveState(StateWriter& out) const;
+  /// Replaces the observed cells with saveState's bytes. A fault (cut short, another cell count) is left in the
+  /// reader and the tracker is unchanged.
+  void loadState(StateReader& in);
 
  private:
   const GroundTruth* gt_;

@@ -51,6 +51,8 @@ class DepthSensor {
   const std::vector<Vec3>& directionsB() const noexcept { return dirs_B_; }
   /// Number of frames captured so far (the index of the next frame).
   std::uint64_t frameIndex() const noexcept { return frame_index_; }
+  /// Continues at frame index i (a resumed run, CKPT-3): the next capture draws frame i's noise.
+  void resumeAt(std::uint64_t i) noexcept { frame_index_ = i; }
 
   /// One frame at the true body pose: points in the body frame, T_W_B = the true pose (perturbed when
   /// odometry_noise). When tracker is given, the noise-free rays mark what they pass through.

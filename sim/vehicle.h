@@ -8,6 +8,7 @@
 
 #include "omnitopo/core/frame.h"
 #include "omnitopo/core/result.h"
+#include "omnitopo/core/state_bytes.h"
 #include "omnitopo/sim/ground_truth.h"
 
 namespace omnitopo::sim {
@@ -52,6 +53,10 @@ class Vehicle {
   double minClearance() const noexcept { return min_clearance_; }
   /// The configuration it was built with.
   const VehicleConfig& config() const noexcept { return cfg_; }
+  /// Its state for a checkpoint (CKPT-3): position, collisions, path length, least clearance.
+  void saveState(StateWriter& out) const;
+  /// Replaces its state with saveState's bytes; faults are left in the reader.
+  void loadState(StateReader& in);
 
  private:
   VehicleConfig cfg_;

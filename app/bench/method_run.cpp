@@ -1,10 +1,13 @@
 #include "omnitopo/app/bench/method_run.h"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "omnitopo/app/bench/dense_report.h"
+#include "omnitopo/app/explore/checkpoint_file.h"
 #include "omnitopo/app/explore/run_report.h"
 #include "omnitopo/harness/clock.h"
 #include "omnitopo/sim/builtin_worlds.h"
@@ -69,7 +72,8 @@ Result<std::size_t> buildSimulatorOnly(const MethodRun& run) {
   return s.value()->gt->cellCount();
 }
 
-Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const explore::ProgressFn& progress) {
+Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const explore::ProgressFn& progress,
+                           const explore::Checkpointing* checkpoints) {
   planner::ExplorerConfig ex = rc.explorer;
   ex.graph.bounds = Box{s.world.bounds.min, s.world.bounds.max};
   auto created = planner::Explorer::create(ex, rc.vehicle, harness::steadySeconds);
@@ -77,7 +81,16 @@ Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const e
   auto explorer = std::make_unique<planner::Explorer>(std::move(created).value());
   const planner::Explorer& policy = *explorer;
   auto counts = [&] { return std::make_pair(policy.graph().waypointCount(), policy.graph().frontierCount()); };
-  auto rec = explore::simulate(s.world, *s.gt, *s.tracker, *explorer, rc, counts, progress);
+  explore::Checkpointing hooks;
+  const bool checkpointed = checkpoints && (checkpoints->save || !checkpoints->resume.empty());
+  if (checkpointed) {
+    hooks = *checkpoints;
+    planner::Explorer& e = *explorer;
+    hooks.save_policy = [&e](StateWriter& out) { e.saveState(out); };
+    hooks.load_policy = [&e](StateReader& in) { return e.loadState(in); };
+  }
+  auto rec = explore::simulate(s.world, *s.gt, *s.tracker, *explorer, rc, counts, progress, nullptr,
+                               checkpointed ? &hooks : nullptr);
   if (!rec.ok()) return rec.error();
   return TopoFlight{std::move(explorer), std::move(rec).value()};
 }
@@ -93,8 +106,34 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
   sim::CoverageTracker& tracker = *simulated.value()->tracker;
   const Box bounds{world.bounds.min, world.bounds.max};
   nlohmann::json report;
+  const bool checkpointed = run.checkpoint_every_s > 0.0 || !run.resume_path.empty();
+  if (checkpointed && run.method != "topo")
+    return Error{"checkpoints are made of the topological explorer only (--method topo)", "method"};
   if (run.method == "topo") {
-    auto flight = flyTopo(*simulated.value(), rc, progress);
+    explore::Checkpointing ckpt;
+    if (!run.resume_path.empty()) {
+      auto payload = explore::readCheckpointFile(run.resume_path);
+      if (!payload.ok()) return payload.error();
+      ckpt.resume = std::move(payload).value();
+      ckpt.resume_offset = explore::kCheckpointHeaderBytes;
+    }
+    if (run.checkpoint_every_s > 0.0) {
+      const std::string path = run.checkpoint_path.empty() ? run.out_dir + "/checkpoint.bin" : run.checkpoint_path;
+      std::error_code ec;
+      if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty())
+        std::filesystem::create_directories(dir, ec);
+      if (ec) return Error{"cannot create the checkpoint's folder: " + ec.message(), path};
+      ckpt.every_s = run.checkpoint_every_s;
+      // A failed write keeps the last good checkpoint and the flight going: it is said once, on stderr.
+      ckpt.save = [path, warned = false](const std::vector<std::uint8_t>& payload, double) mutable {
+        if (Status s = explore::writeCheckpointFile(path, payload); !s && !warned) {
+          std::fprintf(stderr, "omnitopo explore: checkpoint not written: %s\n", s.error().describe().c_str());
+          warned = true;
+        }
+        return true;
+      };
+    }
+    auto flight = flyTopo(*simulated.value(), rc, progress, &ckpt);
     if (!flight.ok()) return flight.error();
     const planner::Explorer& policy = *flight.value().explorer;
     const explore::RunRecord& rec = flight.value().record;

@@ -45,8 +45,10 @@ struct TopoFlight {
 
 /// Flies the topological explorer of rc (rc.explorer within the world's bounds, rc.vehicle's limits, timed on
 /// the steady clock) over s until it finishes, collides or the time runs out: what `omnitopo explore` flies by
-/// default. rc is used as given (seeded and validated by the caller).
-Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const explore::ProgressFn& progress = {});
+/// default. rc is used as given (seeded and validated by the caller). checkpoints: its save and resume parts (the
+/// policy hooks are the explorer's, filled in here); nullptr or neither part set: no checkpoint.
+Result<TopoFlight> flyTopo(ScoredWorld& s, const explore::RunConfig& rc, const explore::ProgressFn& progress = {},
+                           const explore::Checkpointing* checkpoints = nullptr);
 
 /// Everything one run needs.
 struct MethodRun {
@@ -55,6 +57,12 @@ struct MethodRun {
   std::uint64_t seed = 1;
   explore::RunConfig config = explore::defaultRunConfig();  ///< seeds are set from `seed`
   std::string out_dir;
+  /// Simulated seconds between checkpoints (topo only, CKPT-3); 0: none.
+  double checkpoint_every_s = 0.0;
+  /// Where checkpoints are written; empty: out_dir/checkpoint.bin.
+  std::string checkpoint_path;
+  /// A checkpoint file to resume from (of the same world and config, CKPT-4); empty: a fresh run.
+  std::string resume_path;
 };
 
 /// Runs it and writes its files into out_dir; returns the report.json object. Errors name the bad input.

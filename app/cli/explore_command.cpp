@@ -26,6 +26,9 @@ struct ExploreOptions {
   std::string bag;
   std::string depth;  ///< empty: the config's (ray-cast by default)
   std::string rig;
+  double checkpoint_every = 0.0;
+  std::string checkpoint;
+  std::string resume;
 };
 
 [[noreturn]] void fail(const std::string& what) {
@@ -44,6 +47,12 @@ void runExplore(const ExploreOptions& o) {
   run.config = cfg.value();
   run.out_dir = o.out;
   if (o.max_sim_time > 0.0) run.config.sim.max_sim_time_s = o.max_sim_time;
+  run.checkpoint_every_s = o.checkpoint_every;
+  run.checkpoint_path = o.checkpoint;
+  run.resume_path = o.resume;
+  if (!o.bag.empty() && (o.checkpoint_every > 0.0 || !o.resume.empty()))
+    fail("--bag cannot be combined with --checkpoint-every or --resume (a bag cannot be continued)");
+  if (!o.checkpoint.empty() && o.checkpoint_every <= 0.0) fail("--checkpoint needs --checkpoint-every");
   explore::DepthConfig& depth = run.config.depth;
   if (!o.depth.empty()) depth.source = o.depth == "stereo" ? explore::DepthKind::Stereo : explore::DepthKind::Raycast;
   if (!o.rig.empty()) depth.stereo.rig = o.rig;
@@ -98,6 +107,14 @@ void registerExploreCommands(CLI::App& app) {
   ex->add_option("--rig", opts->rig,
                  "calibration of the stereo rig (Kalibr camchain or ITBT config); default: the data folder's "
                  "OmniNxt camchain");
+  ex->add_option("--checkpoint-every", opts->checkpoint_every,
+                 "write the whole exploration state every S simulated seconds (topo, ray-cast depth)")
+      ->check(CLI::PositiveNumber);
+  ex->add_option("--checkpoint", opts->checkpoint,
+                 "the checkpoint file (written atomically); default: checkpoint.bin in the --out folder");
+  ex->add_option("--resume", opts->resume,
+                 "continue the run saved in this checkpoint; --world, --config, --seed and --max-sim-time must be "
+                 "the ones it was written with");
   ex->callback([opts] { runExplore(*opts); });
 
   CLI::App* worlds = app.add_subcommand("worlds", "list the built-in worlds and the data folder's worlds");

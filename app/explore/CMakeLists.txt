@@ -5,6 +5,8 @@ add_library(omnitopo_explore STATIC
   depth_source.cpp
   run_config.cpp
   run_config_keys.cpp
+  run_identity.cpp
+  checkpoint_file.cpp
   run_report.cpp
   simulation.cpp
 )

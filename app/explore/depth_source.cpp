@@ -22,6 +22,8 @@ class RaycastDepth final : public DepthSource {
                 sim::CoverageTracker* tracker) override {
     return sensor_.capture(gt, T_W_B, stamp_s, tracker);
   }
+  std::uint64_t frameIndex() const override { return sensor_.frameIndex(); }
+  void resumeAt(std::uint64_t i) override { sensor_.resumeAt(i); }
 
  private:
   sim::DepthSensor sensor_;
@@ -52,6 +54,8 @@ class StereoDepth final : public DepthSource {
     return frame;
   }
   DepthStats stats() const override { return stats_; }
+  std::uint64_t frameIndex() const override { return coverage_rays_.frameIndex(); }
+  void resumeAt(std::uint64_t i) override { coverage_rays_.resumeAt(i); }
 
  private:
   sim::DepthSensor coverage_rays_;

@@ -72,6 +72,10 @@ class DepthSource {
                         sim::CoverageTracker* tracker) = 0;
   /// Zero for the ray-cast source.
   virtual DepthStats stats() const { return {}; }
+  /// Frames captured so far: the sensor's frame index, which seeds the next frame's noise.
+  virtual std::uint64_t frameIndex() const = 0;
+  /// Continues at frame index i (a resumed run, CKPT-3).
+  virtual void resumeAt(std::uint64_t i) = 0;
 };
 
 /// The source the config asks for; the stereo one reads its rig file and sets OpenCV's thread count.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "omnitopo/app/explore/run_identity.h"
 #include "omnitopo/sim/sensor.h"
 #include "omnitopo/sim/vehicle.h"
 
@@ -74,6 +75,59 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
     return harness::SinkVerdict::Continue;
   }
 
+  // Everything a later frame reads, for a checkpoint between two frames (CKPT-3).
+  void saveState(StateWriter& out) const {
+    out.u64(frame_index_);
+    out.u64(depth_->frameIndex());
+    out.f64(t_);
+    out.f64(next_progress_);
+    out.vec3(prev_);
+    out.vec3(prev_v_);
+    vehicle_.saveState(out);
+    tracker_.saveState(out);
+    out.f64(rec_.sim_time_s);
+    out.f64(rec_.min_clearance_m);
+    out.f64(rec_.max_speed);
+    out.f64(rec_.max_acc);
+    out.vector(rec_.progress, [](StateWriter& w, const ProgressRow& r) {
+      w.f64(r.sim_time_s);
+      w.f64(r.coverage);
+      w.f64(r.explored_volume_m3);
+      w.f64(r.path_length_m);
+      w.u64(r.waypoints);
+      w.u64(r.frontiers);
+    });
+    out.vector(rec_.flown, [](StateWriter& w, const Vec3& p) { w.vec3(p); });
+  }
+
+  void loadState(StateReader& in) {
+    frame_index_ = static_cast<std::size_t>(in.u64("sim.frame_index"));
+    depth_->resumeAt(in.u64("sim.sensor_frame_index"));
+    t_ = in.finite("sim.t");
+    next_progress_ = in.finite("sim.next_progress");
+    prev_ = in.finiteVec3("sim.prev");
+    prev_v_ = in.finiteVec3("sim.prev_v");
+    vehicle_.loadState(in);
+    tracker_.loadState(in);
+    rec_.sim_time_s = in.finite("sim.sim_time_s");
+    rec_.min_clearance_m = in.f64("sim.min_clearance_m");
+    rec_.max_speed = in.finite("sim.max_speed");
+    rec_.max_acc = in.finite("sim.max_acc");
+    in.vector(rec_.progress, "sim.progress", 48, [](StateReader& r, ProgressRow& row) {
+      row.sim_time_s = r.finite("sim.progress");
+      row.coverage = r.finite("sim.progress");
+      row.explored_volume_m3 = r.finite("sim.progress");
+      row.path_length_m = r.finite("sim.progress");
+      row.waypoints = static_cast<std::size_t>(r.u64("sim.progress"));
+      row.frontiers = static_cast<std::size_t>(r.u64("sim.progress"));
+    });
+    in.vector(rec_.flown, "sim.flown", 24, [](StateReader& r, Vec3& p) { p = r.finiteVec3("sim.flown"); });
+    if (in.ok() && frame_index_ == 0) in.failAt("a checkpoint is taken after a frame", "sim.frame_index");
+  }
+
+  /// The stamp of the next frame, seconds.
+  double nextStamp() const { return static_cast<double>(frame_index_) * period_; }
+
   // The closing figures, after the loop.
   void finish() {
     rec_.collisions = vehicle_.collisions();
@@ -110,20 +164,83 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
   Vec3 prev_, prev_v_ = Vec3::Zero();
 };
 
+void saveLoop(StateWriter& out, const harness::LoopRecord& loop) {
+  out.u64(loop.iterations);
+  out.vector(loop.timings, [](StateWriter& w, const planner::IterationTiming& t) {
+    w.f64(t.map_update_ms);
+    w.f64(t.global_path_ms);
+    w.f64(t.local_traj_ms);
+    w.f64(t.total_ms);
+  });
+  out.u64(loop.peak_memory.graph);
+  out.u64(loop.peak_memory.local_grid);
+}
+
+harness::LoopRecord loadLoop(StateReader& in) {
+  harness::LoopRecord loop;
+  loop.iterations = static_cast<std::size_t>(in.u64("loop.iterations"));
+  in.vector(loop.timings, "loop.timings", 32, [](StateReader& r, planner::IterationTiming& t) {
+    t.map_update_ms = r.f64("loop.timings");
+    t.global_path_ms = r.f64("loop.timings");
+    t.local_traj_ms = r.f64("loop.timings");
+    t.total_ms = r.f64("loop.timings");
+  });
+  loop.peak_memory.graph = static_cast<std::size_t>(in.u64("loop.peak_memory"));
+  loop.peak_memory.local_grid = static_cast<std::size_t>(in.u64("loop.peak_memory"));
+  if (in.ok() && loop.timings.size() != loop.iterations) in.failAt("one timing per iteration", "loop.timings");
+  return loop;
+}
+
 }  // namespace
 
 Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, sim::CoverageTracker& tracker,
                            planner::ExplorationPolicy& policy, const RunConfig& cfg, const NodeCounts& counts,
-                           const ProgressFn& progress, harness::CommandSink* recorder) {
+                           const ProgressFn& progress, harness::CommandSink* recorder,
+                           const Checkpointing* checkpoints) {
   if (Status s = cfg.validate(); !s) return s.error();
+  if (checkpoints && cfg.depth.source != DepthKind::Raycast)
+    return Error{"checkpoints need the ray-cast depth source (the stereo source's state is not checkpointed)",
+                 "depth.source"};
   auto depth = makeDepthSource(cfg.depth, cfg.sensor);
   if (!depth) return depth.error();
   RunRecord rec;
   SimulatedDrone drone(world, gt, tracker, cfg, std::move(depth.value()), counts, progress, rec);
+  const RunIdentity identity = checkpoints ? identify(world, gt, cfg) : RunIdentity{};
+  harness::LoopRecord resumed;
+  if (checkpoints && !checkpoints->resume.empty()) {
+    const std::vector<std::uint8_t>& bytes = checkpoints->resume;
+    StateReader in(bytes.data(), bytes.size(), checkpoints->resume_offset);
+    if (Status s = checkIdentity(in, identity); !s) return s.error();
+    drone.loadState(in);
+    resumed = loadLoop(in);
+    if (!in.ok()) return in.error();
+    if (Status s = checkpoints->load_policy(in); !s) return s.error();
+    if (in.remaining() != 0)
+      return Error{std::to_string(in.remaining()) + " bytes follow the state", "checkpoint byte " +
+                                                                                   std::to_string(in.offset())};
+    OMNITOPO_ENSURES("CKPT-3", resumed.iterations == resumed.timings.size());
+  }
+  double next_checkpoint = 0.0;
+  if (checkpoints && checkpoints->save) {
+    OMNITOPO_EXPECTS("CKPT-3", checkpoints->every_s > 0.0 && checkpoints->save_policy);
+    next_checkpoint = (std::floor(drone.nextStamp() / checkpoints->every_s) + 1.0) * checkpoints->every_s;
+  }
+  const harness::BetweenFrames between = [&](const harness::LoopRecord& so_far) {
+    if (!checkpoints || !checkpoints->save || drone.nextStamp() < next_checkpoint) return harness::SinkVerdict::Continue;
+    while (next_checkpoint <= drone.nextStamp()) next_checkpoint += checkpoints->every_s;
+    StateWriter out;
+    saveIdentity(out, identity);
+    drone.saveState(out);
+    saveLoop(out, so_far);
+    checkpoints->save_policy(out);
+    if (checkpoints->save(out.bytes(), drone.nextStamp())) return harness::SinkVerdict::Continue;
+    rec.interrupted = true;
+    return harness::SinkVerdict::Stop;
+  };
   auto loop = [&]() -> Result<harness::LoopRecord> {
-    if (!recorder) return harness::runExplorationLoop(drone, policy, drone);
+    if (!recorder) return harness::runExplorationLoop(drone, policy, drone, std::move(resumed), between);
     harness::TeeSink tee(drone, *recorder);
-    return harness::runExplorationLoop(drone, policy, tee);
+    return harness::runExplorationLoop(drone, policy, tee, std::move(resumed), between);
   }();
   if (!loop.ok()) return loop.error();
   rec.finished = loop.value().finished;

@@ -5,6 +5,7 @@ add_library(omnitopo_local STATIC
   front_end.cpp
   local_grid.cpp
   local_planner.cpp
+  local_planner_state.cpp
   reference_timing.cpp
 )
 target_link_libraries(omnitopo_local PUBLIC omnitopo_trajectory omnitopo_trajopt omnitopo_ompl_front)
