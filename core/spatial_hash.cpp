@@ -74,7 +74,7 @@ void SpatialHash::saveState(StateWriter& out) const {
     out.u64(static_cast<std::uint64_t>(key.x));
     out.u64(static_cast<std::uint64_t>(key.y));
     out.u64(static_cast<std::uint64_t>(key.z));
-    out.vector(ids, [](StateWriter& w, NodeId id) { w.id(id); });
+    out.vector(ids, [](StateWriter& w, NodeId id) { w.u32(id.value); });
   }
 }
 
@@ -96,7 +96,7 @@ void SpatialHash::loadState(StateReader& in) {
     key.y = static_cast<std::int64_t>(in.u64("index.key"));
     key.z = static_cast<std::int64_t>(in.u64("index.key"));
     std::vector<NodeId> ids;
-    in.vector(ids, "index.ids", 4, [](StateReader& r, NodeId& id) { id = r.id("index.id"); });
+    in.vector(ids, "index.ids", 4, [](StateReader& r, NodeId& id) { id = NodeId{r.u32("index.id")}; });
     if (!in.ok()) break;
     if (ids.empty()) return in.failAt("an index cell holds no id", "index.ids");
     size_ += ids.size();

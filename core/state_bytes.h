@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "omnitopo/core/frame.h"
-#include "omnitopo/core/node_id.h"
 #include "omnitopo/core/result.h"
 
 namespace omnitopo {
@@ -33,8 +32,6 @@ class StateWriter {
   void flag(bool v) { u8(v ? 1 : 0); }
   /// x, y, z as f64.
   void vec3(const Vec3& v);
-  /// The id's value as u32 (kInvalid for an invalid id).
-  void id(NodeId v) { u32(v.value); }
   /// Its length as u64, then its bytes.
   void text(const std::string& s);
   /// A vector's size and capacity (u64 each), then each element through put(writer, element).
@@ -74,8 +71,6 @@ class StateReader {
   bool flag(const char* what);
   /// Three doubles.
   Vec3 vec3(const char* what);
-  /// A node id.
-  NodeId id(const char* what) { return NodeId{u32(what)}; }
   /// A string of at most max_length bytes.
   std::string text(const char* what, std::size_t max_length = 1u << 20);
   /// A double that must be finite.

@@ -21,14 +21,14 @@ void TopoGraph::saveState(StateWriter& out) const {
     out.flag(alive_[i]);
     out.u8(n.type == NodeType::Waypoint ? 1 : 0);
     out.vec3(n.position_W);
-    out.id(n.parent);
+    out.u32(n.parent.value);
     // The quantized entries, packed again on reading: the coding is canonical (DESC-8), so the same bytes result.
     const Descriptor D = n.descriptor.unpack();
     out.vector(D.ranges(), [](StateWriter& w, float r) { w.f32(r); });
-    out.vector(n.adjacent, [](StateWriter& w, const Edge& e) { w.id(e.to); });
+    out.vector(n.adjacent, [](StateWriter& w, const Edge& e) { w.u32(e.to.value); });
   }
-  out.id(start_);
-  out.id(last_waypoint_);
+  out.u32(start_.value);
+  out.u32(last_waypoint_.value);
   out.u64(revision_);
   index_.saveState(out);
 }
@@ -57,10 +57,10 @@ Result<TopoGraph> TopoGraph::loadState(StateReader& in, const GraphConfig& cfg) 
     const bool alive = in.flag("graph.alive");
     n.type = in.choice("graph.type", 2) == 1 ? NodeType::Waypoint : NodeType::Frontier;
     n.position_W = in.vec3("graph.position");
-    n.parent = in.id("graph.parent");
+    n.parent = NodeId{in.u32("graph.parent")};
     std::vector<float> ranges;
     in.vector(ranges, "graph.descriptor", 4, [](StateReader& r, float& x) { x = r.f32("graph.descriptor"); });
-    in.vector(n.adjacent, "graph.edges", 4, [](StateReader& r, Edge& e) { e.to = r.id("graph.edge"); });
+    in.vector(n.adjacent, "graph.edges", 4, [](StateReader& r, Edge& e) { e.to = NodeId{r.u32("graph.edge")}; });
     if (!in.ok()) return in.error();
     if (!ranges.empty()) {
       auto D = Descriptor::fromRanges(std::move(ranges), static_cast<float>(cfg.descriptor.d_max));
@@ -70,8 +70,8 @@ Result<TopoGraph> TopoGraph::loadState(StateReader& in, const GraphConfig& cfg) 
     g.nodes_.push_back(std::move(n));
     g.alive_.push_back(alive);
   }
-  g.start_ = in.id("graph.start");
-  g.last_waypoint_ = in.id("graph.last_waypoint");
+  g.start_ = NodeId{in.u32("graph.start")};
+  g.last_waypoint_ = NodeId{in.u32("graph.last_waypoint")};
   g.revision_ = in.u64("graph.revision");
   g.index_.loadState(in);
   if (!in.ok()) return in.error();

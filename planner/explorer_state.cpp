@@ -41,13 +41,13 @@ ExplorerStats loadStats(StateReader& in) {
 
 void Explorer::saveState(StateWriter& out) const {
   out.u8(static_cast<std::uint8_t>(phase_));
-  out.id(current_);
-  out.id(target_);
+  out.u32(current_.value);
+  out.u32(target_.value);
   out.f64(progress_.best_m);
   out.f64(progress_.since_s);
   out.u64(attempts_.size());
   for (const auto& [id, n] : attempts_) {
-    out.id(id);
+    out.u32(id.value);
     out.u32(static_cast<std::uint32_t>(n));
   }
   blocked_edges_.saveState(out);
@@ -67,13 +67,13 @@ void Explorer::saveState(StateWriter& out) const {
 
 Status Explorer::loadState(StateReader& in) {
   const auto phase = static_cast<Phase>(in.choice("explorer.phase", 5));
-  const NodeId current = in.id("explorer.current"), target = in.id("explorer.target");
+  const NodeId current = NodeId{in.u32("explorer.current")}, target = NodeId{in.u32("explorer.target")};
   const Progress progress{in.f64("explorer.progress.best_m"), in.f64("explorer.progress.since_s")};
   std::map<NodeId, int> attempts;
   const std::uint64_t n_attempts = in.u64("explorer.attempts");
   if (in.ok() && n_attempts > in.remaining() / 8) in.truncated(n_attempts, 8, "explorer.attempts");
   for (std::uint64_t k = 0; k < n_attempts && in.ok(); ++k) {
-    const NodeId id = in.id("explorer.attempts.id");
+    const NodeId id = NodeId{in.u32("explorer.attempts.id")};
     const std::uint32_t n = in.u32("explorer.attempts.count");
     if (in.ok() && (n == 0 || n >= static_cast<std::uint32_t>(cfg_.max_attempts) || !attempts.emplace(id, n).second))
       in.failAt("an attempt count must be in [1, max_attempts), once per node", "explorer.attempts");

@@ -20,10 +20,10 @@ void FollowerMotion::saveState(StateWriter& out) const {
   out.vector(stops_, putVec3);
   out.vector(arrivals_, [](StateWriter& w, const std::pair<double, NodeId>& a) {
     w.f64(a.first);
-    w.id(a.second);
+    w.u32(a.second.value);
   });
-  out.id(plan_origin_);
-  out.id(target_);
+  out.u32(plan_origin_.value);
+  out.u32(target_.value);
   out.f64(plan_start_);
 }
 
@@ -32,10 +32,10 @@ void FollowerMotion::loadState(StateReader& in) {
   in.vector(stops_, "follower.stops", 24, getVec3);
   in.vector(arrivals_, "follower.arrivals", 12, [](StateReader& r, std::pair<double, NodeId>& a) {
     a.first = r.finite("follower.arrival");
-    a.second = r.id("follower.arrival");
+    a.second = NodeId{r.u32("follower.arrival")};
   });
-  plan_origin_ = in.id("follower.plan_origin");
-  target_ = in.id("follower.target");
+  plan_origin_ = NodeId{in.u32("follower.plan_origin")};
+  target_ = NodeId{in.u32("follower.target")};
   plan_start_ = in.f64("follower.plan_start");
 }
 

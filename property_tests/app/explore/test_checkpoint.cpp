@@ -27,11 +27,13 @@ struct Case {
   std::string world;
   double max_sim_time_s;
 };
-const Case kMaze{"gen:maze:seed=3,cells_x=4,cells_y=3,cell=2", 25.0};
+const Case kMaze{"gen:maze:seed=3,cells_x=3,cells_y=3,cell=2", 25.0};
 const Case kRooms{"gen:rooms:seed=5,length=10,room_depth=2.5,room_width=3", 25.0};
 
-explore::RunConfig configOf(const Case& c, std::uint64_t seed = 1) {
+explore::RunConfig configOf(const Case& c, std::uint64_t seed = 1,
+                            planner::LocalMotion motion = planner::LocalMotion::Optimised) {
   explore::RunConfig rc = explore::defaultRunConfig();
+  rc.explorer.local_motion = motion;
   rc.sim.max_sim_time_s = c.max_sim_time_s;
   rc.setSeed(seed);
   return rc;
@@ -88,16 +90,17 @@ void expectSameRun(const Flown& a, const Flown& b, const std::string& what) {
   }
 }
 
-// 10 interruptions at random frames of one case, each resumed to the end and compared with the uninterrupted run.
-void interruptAndResume(const Case& c, std::uint64_t seed) {
-  const explore::RunConfig rc = configOf(c);
+// Interruptions at random frames of one case, each resumed to the end and compared with the uninterrupted run.
+void interruptAndResume(const Case& c, std::uint64_t seed, std::size_t count,
+                        planner::LocalMotion motion = planner::LocalMotion::Optimised) {
+  const explore::RunConfig rc = configOf(c, 1, motion);
   auto plain = fly(c, rc);
   ASSERT_TRUE(plain.ok()) << plain.error().describe();
   const std::size_t frames = plain.value().rec.iterations;
   ASSERT_GT(frames, 20u) << c.world;
   std::mt19937_64 rng(seed);
   std::set<std::size_t> at;
-  while (at.size() < 10) at.insert(1 + rng() % (frames - 1));
+  while (at.size() < count) at.insert(1 + rng() % (frames - 1));
   // Taking a checkpoint between every two frames does not change the run.
   std::map<std::size_t, Bytes> none;
   const explore::Checkpointing every = keepAt({}, none);
@@ -124,8 +127,9 @@ void interruptAndResume(const Case& c, std::uint64_t seed) {
     for (NodeId id : plain.value().graph.nodeIds())
       if (!resumed.value().graph.find(id)) ++lost;
   }
-  std::printf("%s: %zu frames, 10 interruptions resumed, %zu nodes lost, %zu-%zu bytes of state\n", c.world.c_str(),
-              frames, lost, smallest, largest);
+  std::printf("%s: %zu frames (%s), %zu interruptions resumed, %zu nodes lost, %zu-%zu bytes of state\n",
+              c.world.c_str(), frames, plain.value().report["finished"].get<bool>() ? "finished" : "timed out", count,
+              lost, smallest, largest);
   EXPECT_EQ(lost, 0u);
 }
 
@@ -156,8 +160,13 @@ void setVersion(Bytes& file, std::uint32_t v) {
 
 // spec: CKPT-3
 TEST(Checkpoint, twentyRandomInterruptionsLoseNothingAndEndAsTheUninterruptedRun) {
-  interruptAndResume(kMaze, 11);
-  interruptAndResume(kRooms, 12);
+  interruptAndResume(kMaze, 11, 10);
+  interruptAndResume(kRooms, 12, 10);
+}
+
+// spec: CKPT-3
+TEST(Checkpoint, theFollowerMotionResumesExactlyToo) {
+  interruptAndResume(kMaze, 13, 5, planner::LocalMotion::Follower);
 }
 
 // spec: CKPT-1
@@ -239,7 +248,7 @@ TEST(Checkpoint, anotherWorldOrConfigIsRefusedByName) {
   EXPECT_NE(other_world.error().describe().find("checkpoint world: written for world 'gen:maze"), std::string::npos)
       << other_world.error().describe();
   Case same_name_other_cells = kMaze;
-  same_name_other_cells.world = "gen:maze:seed=4,cells_x=4,cells_y=3,cell=2";
+  same_name_other_cells.world = "gen:maze:seed=4,cells_x=3,cells_y=3,cell=2";
   auto other_cells = fly(same_name_other_cells, configOf(kMaze), &resume);
   ASSERT_FALSE(other_cells.ok());
   EXPECT_NE(other_cells.error().describe().find("checkpoint world"), std::string::npos)

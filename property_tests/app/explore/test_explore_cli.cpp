@@ -91,3 +91,49 @@ TEST(ExploreCli, configPrintListsEveryKeyAndReadsBack) {
   expectRefused("config --config " + writeFile("moved.yaml", "explorer:\n  v_max: 2.2\n"),
                 "moved.yaml:2: explorer.v_max");
 }
+
+// spec: CKPT-3 CKPT-1
+TEST(ExploreCli, aRunResumedFromItsCheckpointFileWritesTheSameReport) {
+  const auto dir = std::filesystem::temp_directory_path() / "omnitopo_explore_cli_ckpt";
+  std::filesystem::remove_all(dir);
+  const std::string world = " --world gen:maze:seed=3,cells_x=3,cells_y=2,cell=2 --max-sim-time 6";
+  const std::string whole = (dir / "whole").string(), part = (dir / "part").string(), rest = (dir / "rest").string();
+  const CliRun a = omnitopo("explore" + world + " --out " + whole);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  // The checkpoint of 4 s in, from a run that took checkpoints every 2 s until it stopped at 4.05 s.
+  const CliRun b = omnitopo("explore --world gen:maze:seed=3,cells_x=3,cells_y=2,cell=2 --max-sim-time 4.05 --out " +
+                            part + " --checkpoint-every 2");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  ASSERT_TRUE(std::filesystem::exists(part + "/checkpoint.bin"));
+  EXPECT_FALSE(std::filesystem::exists(part + "/checkpoint.bin.tmp"));
+  // Another --max-sim-time is another run config: refused by name.
+  expectRefused("explore" + world + " --out " + rest + " --resume " + part + "/checkpoint.bin",
+                "checkpoint config: written with another run config");
+  // Written with the whole run's config: resumed, it ends with the whole run's report.
+  const std::string ckpt = (dir / "at4.ckpt").string();
+  const CliRun c = omnitopo("explore" + world + " --out " + part + " --checkpoint-every 4 --checkpoint " + ckpt);
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const CliRun d = omnitopo("explore" + world + " --out " + rest + " --resume " + ckpt);
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  auto report = [](const std::string& out) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/report.json"));
+    j.erase("timing_ms");
+    return j;
+  };
+  EXPECT_EQ(report(whole), report(rest));
+  // A damaged file is refused by name, and the run does not start.
+  std::string bytes;
+  {
+    std::ifstream in(ckpt, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  bytes[bytes.size() / 2] ^= 0x10;
+  const std::string bad = (dir / "bad.ckpt").string();
+  std::ofstream(bad, std::ios::binary) << bytes;
+  expectRefused("explore" + world + " --out " + rest + " --resume " + bad, "checksum mismatch");
+  std::ofstream(bad, std::ios::binary) << bytes.substr(0, 100);
+  expectRefused("explore" + world + " --out " + rest + " --resume " + bad, "truncated at byte 100");
+  expectRefused("explore" + world + " --method dense --out " + rest + " --checkpoint-every 1",
+                "checkpoints are made of the topological explorer only");
+  std::filesystem::remove_all(dir);
+}
