@@ -1,0 +1,2 @@
+omnitopo_add_fuzzer(checkpoint omnitopo_bench)
+target_compile_definitions(fuzz_checkpoint PRIVATE OMNITOPO_FUZZ_CHECKPOINT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,43 @@
+// Fuzz target: checkpoint bytes -> the reader and a resumed run (spec/checkpoint.md CKPT-1, CKPT-4). The first
+// byte chooses what the rest is: even, a whole checkpoint file (decodeCheckpoint first, so that damage the
+// checksum catches is refused there); odd, a payload given a valid header and checksum, so that mutations reach
+// the state readers behind them. Either must give an Error or a run, never a crash; the run is of room.yaml with
+// run.yaml (0.25 s), the world and config the committed corpus's checkpoints were written for.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "omnitopo/app/bench/method_run.h"
+#include "omnitopo/app/explore/checkpoint_file.h"
+
+namespace {
+const omnitopo::explore::RunConfig& config() {
+  static const omnitopo::explore::RunConfig rc = [] {
+    auto cfg = omnitopo::explore::loadRunConfig(OMNITOPO_FUZZ_CHECKPOINT_DIR "/run.yaml");
+    if (!cfg.ok()) __builtin_trap();
+    omnitopo::explore::RunConfig c = cfg.value();
+    c.setSeed(1);
+    return c;
+  }();
+  return rc;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  std::vector<std::uint8_t> rest(data + 1, data + size);
+  if (data[0] % 2 == 1) rest = omnitopo::explore::encodeCheckpoint(rest);
+  auto payload = omnitopo::explore::decodeCheckpoint(rest);
+  if (!payload.ok()) {
+    if (payload.error().message.empty()) __builtin_trap();
+    return 0;
+  }
+  auto scored = omnitopo::bench::buildScoredWorld({OMNITOPO_FUZZ_CHECKPOINT_DIR "/room.yaml"}, 1, config());
+  if (!scored.ok()) __builtin_trap();
+  omnitopo::explore::Checkpointing ckpt;
+  ckpt.resume = std::move(payload).value();
+  ckpt.resume_offset = omnitopo::explore::kCheckpointHeaderBytes;
+  auto flight = omnitopo::bench::flyTopo(*scored.value(), config(), {}, &ckpt);
+  if (!flight.ok() && flight.error().message.empty()) __builtin_trap();
+  return 0;
+}
