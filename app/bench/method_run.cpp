@@ -111,6 +111,9 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
     return Error{"checkpoints are made of the topological explorer only (--method topo)", "method"};
   if (run.method == "topo") {
     explore::Checkpointing ckpt;
+    std::vector<double> write_ms;  // each checkpoint's write (encode, write, fsync, rename), milliseconds
+    std::size_t last_bytes = 0;
+    const std::string path = run.checkpoint_path.empty() ? run.out_dir + "/checkpoint.bin" : run.checkpoint_path;
     if (!run.resume_path.empty()) {
       auto payload = explore::readCheckpointFile(run.resume_path);
       if (!payload.ok()) return payload.error();
@@ -118,15 +121,19 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
       ckpt.resume_offset = explore::kCheckpointHeaderBytes;
     }
     if (run.checkpoint_every_s > 0.0) {
-      const std::string path = run.checkpoint_path.empty() ? run.out_dir + "/checkpoint.bin" : run.checkpoint_path;
       std::error_code ec;
       if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty())
         std::filesystem::create_directories(dir, ec);
       if (ec) return Error{"cannot create the checkpoint's folder: " + ec.message(), path};
       ckpt.every_s = run.checkpoint_every_s;
       // A failed write keeps the last good checkpoint and the flight going: it is said once, on stderr.
-      ckpt.save = [path, warned = false](const std::vector<std::uint8_t>& payload, double) mutable {
-        if (Status s = explore::writeCheckpointFile(path, payload); !s && !warned) {
+      ckpt.save = [&, warned = false](const std::vector<std::uint8_t>& payload, double) mutable {
+        const double t0 = harness::steadySeconds();
+        const Status s = explore::writeCheckpointFile(path, payload);
+        if (s) {
+          write_ms.push_back((harness::steadySeconds() - t0) * 1e3);
+          last_bytes = payload.size() + explore::kCheckpointHeaderBytes + 4;
+        } else if (!warned) {
           std::fprintf(stderr, "omnitopo explore: checkpoint not written: %s\n", s.error().describe().c_str());
           warned = true;
         }
@@ -135,6 +142,11 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
     }
     auto flight = flyTopo(*simulated.value(), rc, progress, &ckpt);
     if (!flight.ok()) return flight.error();
+    if (!write_ms.empty()) {
+      const explore::TimingSummary w = explore::summarise(write_ms);
+      std::printf("checkpoints: %zu written to %s, the last %zu bytes, write median %.2f ms (max %.2f ms)\n",
+                  write_ms.size(), path.c_str(), last_bytes, w.median, w.max);
+    }
     const planner::Explorer& policy = *flight.value().explorer;
     const explore::RunRecord& rec = flight.value().record;
     report = explore::topoReport(world.name, run.seed, rec, policy);
