@@ -86,9 +86,9 @@ void SpatialHash::loadState(StateReader& in) {
   // The bucket count is restored because bytes() counts it; a key takes 24 bytes and its ids 16 more.
   if (cells > in.remaining() / 40) return in.truncated(cells, 40, "index.cells");
   if (!in.spend(buckets, sizeof(void*)) || cells > buckets)
-    return in.failAt("an index of " + std::to_string(cells) + " cells in " + std::to_string(buckets) +
-                         " buckets does not fit",
-                     "index");
+    return in.failAt(
+        "an index of " + std::to_string(cells) + " cells in " + std::to_string(buckets) + " buckets does not fit",
+        "index");
   cells_.rehash(static_cast<std::size_t>(buckets));
   for (std::uint64_t c = 0; c < cells && in.ok(); ++c) {
     Key key{};

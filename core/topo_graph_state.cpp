@@ -44,8 +44,7 @@ Result<TopoGraph> TopoGraph::loadState(StateReader& in, const GraphConfig& cfg) 
     in.truncated(count, 50, "graph.nodes");
     return in.error();
   }
-  if (node_cap < count || alive_cap < count || !in.spend(node_cap, sizeof(Node)) ||
-      !in.spend(alive_cap / 8, 1))
+  if (node_cap < count || alive_cap < count || !in.spend(node_cap, sizeof(Node)) || !in.spend(alive_cap / 8, 1))
     return Error{"a graph of " + std::to_string(count) + " nodes (capacity " + std::to_string(node_cap) +
                      ") does not fit the checkpoint",
                  "checkpoint graph"};
@@ -122,7 +121,8 @@ Status TopoGraph::checkLoaded() const {
     }
     if (n.id != start_) {
       const Node* p = find(n.parent);
-      if (!p || p->type != NodeType::Waypoint || !std::binary_search(n.adjacent.begin(), n.adjacent.end(), Edge{n.parent}))
+      if (!p || p->type != NodeType::Waypoint ||
+          !std::binary_search(n.adjacent.begin(), n.adjacent.end(), Edge{n.parent}))
         return bad(i, "GRAPH-5", "its parent must be a live waypoint it is joined to");
     }
   }
@@ -150,7 +150,8 @@ Status TopoGraph::checkLoaded() const {
         queue.push_back(e.to);
       }
   }
-  if (reached != waypoints_ + frontiers_) return bad(start_.value, "GRAPH-5", "not every node is reached from the start");
+  if (reached != waypoints_ + frontiers_)
+    return bad(start_.value, "GRAPH-5", "not every node is reached from the start");
   return Ok{};
 }
 

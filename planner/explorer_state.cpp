@@ -14,11 +14,27 @@ static_assert(sizeof(ExplorerStats) == kStatsCounts * sizeof(std::size_t) + kSta
 
 template <class F>
 void eachStat(ExplorerStats& s, const F& f) {
-  for (std::size_t* c : {&s.iterations, &s.visits, &s.visit_waits, &s.visit_steps, &s.replans, &s.atsp_calls,
-                         &s.removed_by_correction, &s.correction_visits, &s.unreachable_removed, &s.blocked_stops,
-                         &s.blocked_edges, &s.blocked_visits, &s.brakes_to_visit, &s.nodes_flown_through,
-                         &s.local_plans, &s.local_replans, &s.optimiser_failures, &s.fallback_follower,
-                         &s.fallback_stop, &s.fallback_escape, &s.rrt_uses})
+  for (std::size_t* c : {&s.iterations,
+                         &s.visits,
+                         &s.visit_waits,
+                         &s.visit_steps,
+                         &s.replans,
+                         &s.atsp_calls,
+                         &s.removed_by_correction,
+                         &s.correction_visits,
+                         &s.unreachable_removed,
+                         &s.blocked_stops,
+                         &s.blocked_edges,
+                         &s.blocked_visits,
+                         &s.brakes_to_visit,
+                         &s.nodes_flown_through,
+                         &s.local_plans,
+                         &s.local_replans,
+                         &s.optimiser_failures,
+                         &s.fallback_follower,
+                         &s.fallback_stop,
+                         &s.fallback_escape,
+                         &s.rrt_uses})
     f(*c);
 }
 
@@ -91,7 +107,8 @@ Status Explorer::loadState(StateReader& in) {
   const Vec3 visit_point = in.finiteVec3("explorer.visit_point");
   const double last_stamp = in.f64("explorer.last_stamp");
   const ExplorerStats stats = loadStats(in);
-  const std::uint64_t descriptor_bytes = in.u64("explorer.descriptor_bytes"), graph_bytes = in.u64("explorer.graph_bytes"),
+  const std::uint64_t descriptor_bytes = in.u64("explorer.descriptor_bytes"),
+                      graph_bytes = in.u64("explorer.graph_bytes"),
                       graph_bytes_revision = in.u64("explorer.graph_bytes_revision");
   if (!in.ok()) return in.error();
   auto graph = TopoGraph::loadState(in, cfg_.graph);

@@ -32,7 +32,8 @@ void Trajectory::loadState(StateReader& in) {
     a.duration = r.finite("trajectory.arc.duration");
     a.v0 = r.finite("trajectory.arc.v0");
     a.a = r.finite("trajectory.arc.a");
-    if (r.ok() && (a.duration < 0.0 || a.v0 < 0.0)) r.failAt("duration and speed must not be negative", "trajectory.arc");
+    if (r.ok() && (a.duration < 0.0 || a.v0 < 0.0))
+      r.failAt("duration and speed must not be negative", "trajectory.arc");
   });
   in.vector(pieces_, "trajectory.pieces", 112, [](StateReader& r, PolyPiece& p) {
     p.t_start = r.finite("trajectory.piece.t_start");

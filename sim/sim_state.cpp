@@ -23,7 +23,8 @@ void Vehicle::loadState(StateReader& in) {
   const double length = in.finite("vehicle.path_length");
   const double clearance = in.f64("vehicle.min_clearance");
   if (!in.ok()) return;
-  if (collided != (collisions > 0)) return in.failAt("a first collision exactly when it collided", "vehicle.collisions");
+  if (collided != (collisions > 0))
+    return in.failAt("a first collision exactly when it collided", "vehicle.collisions");
   position_ = p;
   collisions_ = static_cast<std::size_t>(collisions);
   first_collision_ = collided ? std::optional<Vec3>(first) : std::nullopt;

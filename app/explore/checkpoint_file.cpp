@@ -74,8 +74,7 @@ Result<std::vector<std::uint8_t>> decodeCheckpoint(const std::vector<std::uint8_
     return Error{"truncated at byte " + std::to_string(file.size()) + ": the header announces " +
                      std::to_string(length) + " bytes of state and a 4-byte checksum",
                  "checkpoint"};
-  if (length < body - 4)
-    return Error{std::to_string(body - 4 - length) + " bytes follow the checksum", "checkpoint"};
+  if (length < body - 4) return Error{std::to_string(body - 4 - length) + " bytes follow the checksum", "checkpoint"};
   const std::size_t crc_at = kCheckpointHeaderBytes + static_cast<std::size_t>(length);
   StateReader tail(file.data() + crc_at, 4, crc_at);
   const std::uint32_t stored = tail.u32("checksum");

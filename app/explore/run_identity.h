@@ -15,9 +15,9 @@ namespace omnitopo::explore {
 
 /// A run's identity.
 struct RunIdentity {
-  std::string world;               ///< the world's name
-  std::uint64_t world_cells = 0;   ///< FNV-1a 64 of the ground truth's dimensions and occupied cells
-  std::string config;              ///< printRunConfig of the run config, then a line with its seeds
+  std::string world;              ///< the world's name
+  std::uint64_t world_cells = 0;  ///< FNV-1a 64 of the ground truth's dimensions and occupied cells
+  std::string config;             ///< printRunConfig of the run config, then a line with its seeds
 };
 
 /// The identity of a run of cfg in world (with ground truth gt).

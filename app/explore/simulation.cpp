@@ -216,8 +216,8 @@ Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, 
     if (!in.ok()) return in.error();
     if (Status s = checkpoints->load_policy(in); !s) return s.error();
     if (in.remaining() != 0)
-      return Error{std::to_string(in.remaining()) + " bytes follow the state", "checkpoint byte " +
-                                                                                   std::to_string(in.offset())};
+      return Error{std::to_string(in.remaining()) + " bytes follow the state",
+                   "checkpoint byte " + std::to_string(in.offset())};
     OMNITOPO_ENSURES("CKPT-3", resumed.iterations == resumed.timings.size());
   }
   double next_checkpoint = 0.0;
@@ -226,7 +226,8 @@ Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, 
     next_checkpoint = (std::floor(drone.nextStamp() / checkpoints->every_s) + 1.0) * checkpoints->every_s;
   }
   const harness::BetweenFrames between = [&](const harness::LoopRecord& so_far) {
-    if (!checkpoints || !checkpoints->save || drone.nextStamp() < next_checkpoint) return harness::SinkVerdict::Continue;
+    if (!checkpoints || !checkpoints->save || drone.nextStamp() < next_checkpoint)
+      return harness::SinkVerdict::Continue;
     while (next_checkpoint <= drone.nextStamp()) next_checkpoint += checkpoints->every_s;
     StateWriter out;
     saveIdentity(out, identity);

@@ -44,8 +44,8 @@ struct RunRecord {
   double max_acc = 0.0;                           ///< same, m/s²
   double min_clearance_m = 0.0;                   ///< smallest ground-truth clearance of the vehicle centre, metres
   std::vector<ProgressRow> progress;
-  std::vector<Vec3> flown;  ///< vehicle positions, one per frame
-  DepthStats depth;         ///< what the stereo depth source did (zero for ray-cast depth)
+  std::vector<Vec3> flown;   ///< vehicle positions, one per frame
+  DepthStats depth;          ///< what the stereo depth source did (zero for ray-cast depth)
   bool interrupted = false;  ///< a checkpoint's save hook ended the run (as a crash would), CKPT-3
 };
 

@@ -147,7 +147,7 @@ class LocalPlanner {
   /// Bytes held: the grid, the kept plan.
   std::size_t bytes() const;
 
- /// What it keeps between calls, for a checkpoint (CKPT-3): the last certified plan and what it was planned for.
+  /// What it keeps between calls, for a checkpoint (CKPT-3): the last certified plan and what it was planned for.
   void saveState(StateWriter& out) const;
   /// Replaces it with saveState's bytes; faults are left in the reader.
   void loadState(StateReader& in);

@@ -189,13 +189,14 @@ TEST(Checkpoint, aFlippedBitAnywhereIsRefusedByName) {
     const std::size_t at = trial < 24 ? static_cast<std::size_t>(trial) : rng() % file.size();
     bad[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
     const std::string e = decodeError(bad);
-    const char* expected = at < 8 ? "not an omnitopo checkpoint"
+    const char* expected = at < 8    ? "not an omnitopo checkpoint"
                            : at < 12 ? "format version"
                            : at < 20 ? ""  // the length: cut short or bytes left over, see below
                                      : "checksum mismatch";
     EXPECT_NE(e.find(expected), std::string::npos) << "bit flip in byte " << at << ": " << e;
     if (at >= 12 && at < 20) {
-      EXPECT_TRUE(e.find("truncated at byte") != std::string::npos || e.find("follow the checksum") != std::string::npos)
+      EXPECT_TRUE(e.find("truncated at byte") != std::string::npos ||
+                  e.find("follow the checksum") != std::string::npos)
           << "bit flip in byte " << at << ": " << e;
     }
   }
