@@ -1,6 +1,7 @@
 // The explorer's checkpoint state (spec/checkpoint.md CKPT-3): every member a later step() reads, so that a resumed
 // run decides what the uninterrupted one decided. Only the config, the limits and the clock are not written: the
 // explorer that reads the state was created from the same ones (the checkpoint's identity, CKPT-4).
+#include <cmath>
 #include <string>
 
 #include "omnitopo/planner/explorer.h"
@@ -43,6 +44,22 @@ void saveStats(StateWriter& out, ExplorerStats s) {
   out.f64(s.certified_max_speed);
   out.f64(s.certified_max_acc);
   out.f64(s.certified_min_clearance_m);
+}
+
+// Where the trajectory's arcs and pieces start and end, and how fast: a loaded one must stay in the flight bounds
+// (grown by a metre) below twice v_max there, or the vehicle would be sent where no plan of this explorer goes.
+bool plausible(const Trajectory& t, const std::optional<Box>& bounds, double v_max) {
+  Box grown;
+  if (bounds) grown = Box{bounds->min - Vec3::Constant(1.0), bounds->max + Vec3::Constant(1.0)};
+  const auto ok = [&](const Vec3& p, double speed) {
+    return (!bounds || grown.contains(p)) && std::abs(speed) <= 2.0 * v_max;
+  };
+  if (!ok(t.startPosition(), 0.0)) return false;
+  for (const Arc& a : t.arcs())
+    if (!ok(a.origin, a.v0) || !ok(a.end(), a.speed(a.duration))) return false;
+  for (const PolyPiece& p : t.pieces())
+    if (!ok(p.position(0.0), p.velocity(0.0).norm()) || !ok(p.end(), p.velocity(p.duration).norm())) return false;
+  return true;
 }
 
 ExplorerStats loadStats(StateReader& in) {
@@ -129,6 +146,8 @@ Status Explorer::loadState(StateReader& in) {
   if (!motion.ok()) return motion.error();
   motion.value()->loadState(in);
   if (!in.ok()) return in.error();
+  if (!plausible(motion.value()->trajectory(), cfg_.graph.bounds, limits_.v_max))
+    return Error{"the trajectory leaves the flight bounds or exceeds twice v_max", "checkpoint motion.trajectory"};
   phase_ = phase;
   current_ = current;
   target_ = target;

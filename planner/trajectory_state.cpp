@@ -4,6 +4,12 @@
 
 namespace omnitopo::planner {
 
+namespace {
+// No arc or piece the planner makes lasts this long; a longer one is damage, and would take a reader that samples
+// it (the certificate, the simulator) without bound.
+constexpr double kMaxPieceS = 600.0;
+}  // namespace
+
 void Trajectory::saveState(StateWriter& out) const {
   out.f64(t0_);
   out.vec3(start_);
@@ -32,14 +38,15 @@ void Trajectory::loadState(StateReader& in) {
     a.duration = r.finite("trajectory.arc.duration");
     a.v0 = r.finite("trajectory.arc.v0");
     a.a = r.finite("trajectory.arc.a");
-    if (r.ok() && (a.duration < 0.0 || a.v0 < 0.0))
-      r.failAt("duration and speed must not be negative", "trajectory.arc");
+    if (r.ok() && (a.duration < 0.0 || a.duration > kMaxPieceS || a.v0 < 0.0))
+      r.failAt("duration must be in [0, 600] s and speed not negative", "trajectory.arc");
   });
   in.vector(pieces_, "trajectory.pieces", 112, [](StateReader& r, PolyPiece& p) {
     p.t_start = r.finite("trajectory.piece.t_start");
     p.duration = r.finite("trajectory.piece.duration");
     for (int k = 0; k < 4; ++k) p.coeffs.col(k) = r.finiteVec3("trajectory.piece.coeffs");
-    if (r.ok() && !(p.duration > 0.0)) r.failAt("duration must be positive", "trajectory.piece");
+    if (r.ok() && !(p.duration > 0.0 && p.duration <= kMaxPieceS))
+      r.failAt("duration must be positive and at most 600 s", "trajectory.piece");
   });
 }
 

@@ -123,6 +123,8 @@ class SimulatedDrone final : public harness::FrameSource, public harness::Comman
     });
     in.vector(rec_.flown, "sim.flown", 24, [](StateReader& r, Vec3& p) { p = r.finiteVec3("sim.flown"); });
     if (in.ok() && frame_index_ == 0) in.failAt("a checkpoint is taken after a frame", "sim.frame_index");
+    if (in.ok() && !gt_.inGrid(gt_.cellOf(vehicle_.position())))
+      in.failAt("the vehicle is outside the world", "vehicle.position");
   }
 
   /// The stamp of the next frame, seconds.
@@ -214,6 +216,7 @@ Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, 
     drone.loadState(in);
     resumed = loadLoop(in);
     if (!in.ok()) return in.error();
+    OMNITOPO_EXPECTS("CKPT-3", static_cast<bool>(checkpoints->load_policy));
     if (Status s = checkpoints->load_policy(in); !s) return s.error();
     if (in.remaining() != 0)
       return Error{std::to_string(in.remaining()) + " bytes follow the state",
