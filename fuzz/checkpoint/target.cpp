@@ -5,6 +5,7 @@
 // run.yaml (0.25 s), the world and config the committed corpus's checkpoints were written for.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "omnitopo/app/bench/method_run.h"
@@ -21,6 +22,18 @@ const omnitopo::explore::RunConfig& config() {
   }();
   return rc;
 }
+
+// The world, its ground truth and reachable set are built once; each input gets a fresh coverage tracker.
+omnitopo::bench::ScoredWorld& scoredWorld() {
+  static const std::unique_ptr<omnitopo::bench::ScoredWorld> s = [] {
+    auto built = omnitopo::bench::buildScoredWorld({OMNITOPO_FUZZ_CHECKPOINT_DIR "/room.yaml"}, 1, config());
+    if (!built.ok()) __builtin_trap();
+    return std::move(built).value();
+  }();
+  static const omnitopo::sim::ReachableSet reachable = s->tracker->reachable();
+  s->tracker.emplace(*s->gt, reachable);
+  return *s;
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -32,12 +45,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (payload.error().message.empty()) __builtin_trap();
     return 0;
   }
-  auto scored = omnitopo::bench::buildScoredWorld({OMNITOPO_FUZZ_CHECKPOINT_DIR "/room.yaml"}, 1, config());
-  if (!scored.ok()) __builtin_trap();
   omnitopo::explore::Checkpointing ckpt;
   ckpt.resume = std::move(payload).value();
   ckpt.resume_offset = omnitopo::explore::kCheckpointHeaderBytes;
-  auto flight = omnitopo::bench::flyTopo(*scored.value(), config(), {}, &ckpt);
+  auto flight = omnitopo::bench::flyTopo(scoredWorld(), config(), {}, &ckpt);
   if (!flight.ok() && flight.error().message.empty()) __builtin_trap();
   return 0;
 }
