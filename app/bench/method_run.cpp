@@ -142,6 +142,8 @@ Result<nlohmann::json> runMethod(const MethodRun& run, const explore::ProgressFn
     }
     auto flight = flyTopo(*simulated.value(), rc, progress, &ckpt);
     if (!flight.ok()) return flight.error();
+    if (const auto at = flight.value().record.resumed_at_s)
+      std::printf("resumed from %s at sim time %.1f s\n", run.resume_path.c_str(), *at);
     if (!write_ms.empty()) {
       const explore::TimingSummary w = explore::summarise(write_ms);
       std::printf("checkpoints: %zu written to %s, the last %zu bytes, write median %.2f ms (max %.2f ms)\n",

@@ -222,6 +222,7 @@ Result<RunRecord> simulate(const sim::World& world, const sim::GroundTruth& gt, 
       return Error{std::to_string(in.remaining()) + " bytes follow the state",
                    "checkpoint byte " + std::to_string(in.offset())};
     OMNITOPO_ENSURES("CKPT-3", resumed.iterations == resumed.timings.size());
+    rec.resumed_at_s = drone.nextStamp();
   }
   double next_checkpoint = 0.0;
   if (checkpoints && checkpoints->save) {

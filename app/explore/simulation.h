@@ -44,9 +44,10 @@ struct RunRecord {
   double max_acc = 0.0;                           ///< same, m/s²
   double min_clearance_m = 0.0;                   ///< smallest ground-truth clearance of the vehicle centre, metres
   std::vector<ProgressRow> progress;
-  std::vector<Vec3> flown;   ///< vehicle positions, one per frame
-  DepthStats depth;          ///< what the stereo depth source did (zero for ray-cast depth)
-  bool interrupted = false;  ///< a checkpoint's save hook ended the run (as a crash would), CKPT-3
+  std::vector<Vec3> flown;             ///< vehicle positions, one per frame
+  DepthStats depth;                    ///< what the stereo depth source did (zero for ray-cast depth)
+  bool interrupted = false;            ///< a checkpoint's save hook ended the run (as a crash would), CKPT-3
+  std::optional<double> resumed_at_s;  ///< the stamp of the first frame after the checkpoint resumed from, seconds
 };
 
 /// Checkpoints of a run and resuming from one (spec/checkpoint.md CKPT-3, CKPT-4). A checkpoint is taken between two

@@ -115,6 +115,7 @@ TEST(ExploreCli, aRunResumedFromItsCheckpointFileWritesTheSameReport) {
   ASSERT_EQ(c.exit_code, 0) << c.output;
   const CliRun d = omnitopo("explore" + world + " --out " + rest + " --resume " + ckpt);
   ASSERT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_NE(d.output.find("resumed from " + ckpt + " at sim time 4.0 s"), std::string::npos) << d.output;
   auto report = [](const std::string& out) {
     nlohmann::json j = nlohmann::json::parse(std::ifstream(out + "/report.json"));
     j.erase("timing_ms");
