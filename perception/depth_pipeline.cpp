@@ -142,13 +142,16 @@ std::vector<AzimuthInterval> DepthPipeline::pairSectors() const {
   return out;
 }
 
-cv::Mat DepthPipeline::view(const cv::Mat& source_level, const cv::Mat& map, const cv::Mat& valid) const {
-  cv::Mat out;
-  cv::remap(source_level, out, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+DepthPipeline::View DepthPipeline::view(const cv::Mat& source_level, const cv::Mat& map, const cv::Mat& valid) const {
+  View out;
+  cv::remap(source_level, out.image, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
   if (cfg_.normalize_exposure) {
     cv::Scalar mean, sd;
-    cv::meanStdDev(out, mean, sd, valid);
-    if (sd[0] > 1.0) out.convertTo(out, CV_8U, 48.0 / sd[0], 128.0 - 48.0 / sd[0] * mean[0]);
+    cv::meanStdDev(out.image, mean, sd, valid);
+    if (sd[0] > 1.0) {
+      out.gain = 48.0 / sd[0];
+      out.image.convertTo(out.image, CV_8U, out.gain, 128.0 - out.gain * mean[0]);
+    }
   }
   return out;
 }
@@ -161,8 +164,8 @@ std::pair<cv::Mat, cv::Mat> DepthPipeline::rectify(std::size_t k, const std::vec
     for (int i = 0; i < l; ++i) cv::pyrDown(out, out);
     return out;
   };
-  return {view(level(grey[p.left], p.level_left), p.map_left, p.valid_left),
-          view(level(grey[p.right], p.level_right), p.map_right, p.valid_right)};
+  return {view(level(grey[p.left], p.level_left), p.map_left, p.valid_left).image,
+          view(level(grey[p.right], p.level_right), p.map_right, p.valid_right).image};
 }
 
 DepthFrame DepthPipeline::process(const std::vector<cv::Mat>& images, StereoMatcher& matcher,
@@ -205,8 +208,10 @@ DepthFrame DepthPipeline::process(const std::vector<cv::Mat>& images, StereoMatc
     report.right = p.right;
     report.ran = frame.cameras[p.left].state == ImageState::Ok && frame.cameras[p.right].state == ImageState::Ok;
     if (report.ran) {
-      const cv::Mat left = view(levels[p.left][static_cast<std::size_t>(p.level_left)], p.map_left, p.valid_left);
-      const cv::Mat right = view(levels[p.right][static_cast<std::size_t>(p.level_right)], p.map_right, p.valid_right);
+      const View left_view = view(levels[p.left][static_cast<std::size_t>(p.level_left)], p.map_left, p.valid_left);
+      const cv::Mat& left = left_view.image;
+      const cv::Mat right =
+          view(levels[p.right][static_cast<std::size_t>(p.level_right)], p.map_right, p.valid_right).image;
       lap(frame.times.remap_s);
       const cv::Mat disp = matcher.match(left, right);
       OMNITOPO_ENSURES("STEREO-3", disp.type() == CV_32F && disp.size() == left.size());
@@ -219,8 +224,12 @@ DepthFrame DepthPipeline::process(const std::vector<cv::Mat>& images, StereoMatc
         cv::flip(dr, disp_right, 1);
       }
       lap(frame.times.match_s);
-      depths[k] = depthFromDisparity(p, disp, two_way ? &disp_right : nullptr,
-                                     textureMap(left, cfg_.confidence.texture_block), cfg_.confidence);
+      // Texture is judged in the camera's own grey levels: the normalisation's gain stretches a low-contrast
+      // view's sensor noise along with its content (a view of sky or a bare wall: gain 5-20), and noise that
+      // passes min_texture is matched at random disparities, mostly large ones (false returns 0.3-0.7 m away).
+      cv::Mat texture = textureMap(left, cfg_.confidence.texture_block);
+      if (left_view.gain != 1.0) texture *= 1.0 / left_view.gain;
+      depths[k] = depthFromDisparity(p, disp, two_way ? &disp_right : nullptr, texture, cfg_.confidence);
       report.counts = depths[k].counts;
       report.points = depths[k].points_B.size();
       frame.ranges[k] = depths[k].range;

@@ -138,7 +138,12 @@ class DepthPipeline {
 
  private:
   DepthPipeline() = default;
-  cv::Mat view(const cv::Mat& source_level, const cv::Mat& map, const cv::Mat& valid) const;
+  /// A matched view and the gain its exposure normalisation applied (1 without).
+  struct View {
+    cv::Mat image;
+    double gain = 1.0;
+  };
+  View view(const cv::Mat& source_level, const cv::Mat& map, const cv::Mat& valid) const;
 
   Rig rig_;
   DepthPipelineConfig cfg_;

@@ -19,8 +19,10 @@ struct ConfidenceConfig {
   /// itself (MatcherInfo::checks_left_right) and skip the check for one that does not.
   bool two_way_check = false;
   double lr_tolerance_px = 1.0;  ///< |d_left(u) - d_right(u - d)| allowed, pixels
-  double min_texture = 2.0;      ///< mean |horizontal gradient| over the block, grey levels per pixel
-  int texture_block = 7;         ///< odd block size of the texture measure, pixels
+  /// Mean |horizontal gradient| over the block, in the camera's grey levels per pixel (the pipeline undoes its
+  /// exposure normalisation's gain before the test).
+  double min_texture = 1.0;
+  int texture_block = 7;  ///< odd block size of the texture measure, pixels
   /// Metres from the body origin, where the planner measures ranges from. The pipeline's matcher also searches
   /// enough disparities to reach this depth (DepthPipeline::numDisparities).
   double min_range = 0.3;

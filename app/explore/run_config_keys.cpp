@@ -226,7 +226,8 @@ void declareStereo(Group<StereoDepthConfig>& g) {
                             using C = perception::ConfidenceConfig;
                             c.key("min_range", &C::min_range, "m",
                                   "nearer points are dropped (and set the disparities)")
-                                .key("min_texture", &C::min_texture, "", "mean |gradient| a pixel's block needs")
+                                .key("min_texture", &C::min_texture, "",
+                                     "mean |gradient| a pixel's block needs, camera grey levels")
                                 .key("point_step", &C::point_step, "", "keep every step-th pixel along u and v");
                           });
              })

@@ -15,6 +15,7 @@
 #include "omnitopo/perception/depth_pipeline.h"
 #include "omnitopo/perception/itbt_config.h"
 #include "omnitopo/perception/kalibr_camchain.h"
+#include "omnitopo/perception/scaled_model.h"
 #include "omnitopo/perception/sgbm_matcher.h"
 #include "property_tests/perception/data_files.h"
 #include "property_tests/perception/model_generators.h"
@@ -441,6 +442,70 @@ TEST(VirtualStereo, omninxtOneCameraTwoViewsAgree) {
               s.matches, s.median, s.p90);
   EXPECT_GT(s.matches, 30u);
   EXPECT_LE(s.median, 1.0);
+}
+
+/// Every pixel matched at one disparity, whatever the images: the pipeline's filter alone decides what is kept.
+class ConstantMatcher final : public StereoMatcher {
+ public:
+  explicit ConstantMatcher(float d) : d_(d) {}
+  MatcherInfo info() const override { return {"constant", 128, true}; }
+  cv::Mat match(const cv::Mat& left, const cv::Mat&) override { return cv::Mat(left.size(), CV_32F, cv::Scalar(d_)); }
+
+ private:
+  float d_;
+};
+
+// spec: STEREO-5
+RC_GTEST_PROP(DepthPipeline, textureIsJudgedInTheCamerasGreyLevelsNotTheNormalisedOnes, ()) {
+  // Every kept pixel has, in the view as the camera saw it (no exposure normalisation), a texture of at least
+  // min_texture (less the normalisation's rounding, half a grey level over its gain). Flat images with sensor
+  // noise: normalisation stretches a flat view's noise to a textured view's spread (48 grey levels), and judged
+  // after it, noise passed and was matched at random disparities (sky, bare walls: false returns 0.3-0.7 m away).
+  static const Rig rig = [] {
+    KalibrReadOptions o;
+    o.max_fov_deg = 190.0;
+    return scaledRig(parseKalibrCamchain(readFisheyeText("omninxt/fisheye_cams.yaml"), "omninxt", o).value(), 0.5)
+        .value();
+  }();
+  static const DepthPipeline pipe = DepthPipeline::build(rig, DepthPipelineConfig{}).value();
+  static const DepthPipeline raw_pipe = [] {
+    DepthPipelineConfig c;
+    c.normalize_exposure = false;
+    return DepthPipeline::build(rig, c).value();
+  }();
+  const VirtualPair& p0 = pipe.pairs()[0];
+  ConstantMatcher matcher(static_cast<float>(p0.f * p0.baseline / 1.5));  // 1.5 m in front of pair 0
+  const double level = *rc::gen::inRange(60, 191);
+  const double sigma = *real(0.5, 6.0);
+  cv::RNG rng(*rc::gen::inRange<std::uint64_t>(1, 1u << 30));
+  std::vector<cv::Mat> imgs;
+  for (const Camera& c : rig.cameras) {
+    cv::Mat noise(c.model->imageSize().height, c.model->imageSize().width, CV_32F);
+    rng.fill(noise, cv::RNG::NORMAL, level, sigma);
+    cv::Mat img;
+    noise.convertTo(img, CV_8U);
+    imgs.push_back(img);
+  }
+  const DepthFrame f = pipe.process(imgs, matcher);
+  const ConfidenceConfig& cc = pipe.config().confidence;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < pipe.pairs().size(); ++k) {
+    const VirtualPair& p = pipe.pairs()[k];
+    RC_ASSERT(f.pairs[k].ran);
+    const cv::Mat raw = raw_pipe.rectify(k, imgs).first;
+    cv::Scalar mean, sd;
+    cv::meanStdDev(raw, mean, sd, p.valid_left);
+    const double tolerance = sd[0] > 1.0 ? 0.5 * sd[0] / 48.0 + 1e-3 : 1e-3;
+    const cv::Mat texture = textureMap(raw, cc.texture_block);
+    for (int v = 0; v < p.height; ++v)
+      for (int u = 0; u < p.width; ++u) {
+        if (!(f.ranges[k].at<float>(v, u) > 0.0f)) continue;
+        ++kept;
+        RC_ASSERT(texture.at<float>(v, u + p.pad) >= cc.min_texture - tolerance);
+      }
+  }
+  RC_CLASSIFY(kept == 0, "nothing kept");
+  RC_CLASSIFY(kept > 0, "points kept");
 }
 
 // spec: STEREO-6
