@@ -171,6 +171,24 @@ bool TopoGraph::observedByWaypoints(const Vec3& p, NodeId except) const {
   return false;
 }
 
+std::size_t TopoGraph::reachedFromStart() const {
+  std::vector<bool> seen(nodes_.size(), false);
+  std::deque<NodeId> queue{start_};
+  seen[start_.value] = true;
+  std::size_t reached = 1;
+  while (!queue.empty()) {
+    const NodeId cur = queue.front();
+    queue.pop_front();
+    for (const Edge& e : nodes_[cur.value].adjacent)
+      if (!seen[e.to.value]) {
+        seen[e.to.value] = true;
+        ++reached;
+        queue.push_back(e.to);
+      }
+  }
+  return reached;
+}
+
 double TopoGraph::frontierSpacing() const { return std::max(cfg_.min_node_spacing, cfg_.min_frontier_spacing); }
 
 double TopoGraph::spacingOf(const Node& n) const {
@@ -449,21 +467,7 @@ void TopoGraph::checkInvariants() const {
                                     half_edges == 2 * edges_ && index_.size() == waypoints + frontiers);
   OMNITOPO_INVARIANT("GRAPH-5", start_.valid() || nodes_.empty());
   if (!start_.valid()) return;
-  std::vector<bool> seen(nodes_.size(), false);
-  std::deque<NodeId> queue{start_};
-  seen[start_.value] = true;
-  std::size_t reached = 1;
-  while (!queue.empty()) {
-    const NodeId cur = queue.front();
-    queue.pop_front();
-    for (const Edge& e : nodes_[cur.value].adjacent)
-      if (!seen[e.to.value]) {
-        seen[e.to.value] = true;
-        ++reached;
-        queue.push_back(e.to);
-      }
-  }
-  OMNITOPO_INVARIANT("GRAPH-5", reached == waypoints + frontiers);
+  OMNITOPO_INVARIANT("GRAPH-5", reachedFromStart() == waypoints + frontiers);
 }
 
 }  // namespace omnitopo

@@ -200,6 +200,8 @@ class TopoGraph {
   static Result<TopoGraph> loadState(StateReader& in, const GraphConfig& cfg);
 
  private:
+  /// The live nodes reached from the start along edges, the start included (GRAPH-5); the start must be valid.
+  std::size_t reachedFromStart() const;
   // The invariants of checkInvariants as an Error instead of a contract failure, for bytes from outside.
   Status checkLoaded() const;
   explicit TopoGraph(const GraphConfig& cfg);

@@ -1,7 +1,6 @@
 // The topological graph's checkpoint state (spec/checkpoint.md CKPT-3): written exactly, read back only when it keeps
 // the graph's invariants, so that a resumed run holds every node of the interrupted one and nothing else.
 #include <algorithm>
-#include <deque>
 #include <string>
 
 #include "omnitopo/core/topo_graph.h"
@@ -136,21 +135,7 @@ Status TopoGraph::checkLoaded() const {
   const Node* w = find(last_waypoint_);
   if (!s || s->type != NodeType::Waypoint || !w || w->type != NodeType::Waypoint)
     return bad(start_.valid() ? start_.value : 0, "GRAPH-5", "the start and the last waypoint must be live waypoints");
-  std::vector<bool> seen(nodes_.size(), false);
-  std::deque<NodeId> queue{start_};
-  seen[start_.value] = true;
-  std::size_t reached = 1;
-  while (!queue.empty()) {
-    const NodeId cur = queue.front();
-    queue.pop_front();
-    for (const Edge& e : nodes_[cur.value].adjacent)
-      if (!seen[e.to.value]) {
-        seen[e.to.value] = true;
-        ++reached;
-        queue.push_back(e.to);
-      }
-  }
-  if (reached != waypoints_ + frontiers_)
+  if (reachedFromStart() != waypoints_ + frontiers_)
     return bad(start_.value, "GRAPH-5", "not every node is reached from the start");
   return Ok{};
 }
