@@ -5,6 +5,7 @@ add_library(omnitopo_core STATIC
   packed_descriptor.cpp
   visibility.cpp
   frontier.cpp
+  openings.cpp
   spatial_hash.cpp
   state_bytes.cpp
   topo_graph.cpp

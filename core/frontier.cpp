@@ -131,7 +131,6 @@ double obstacleClearance(const Descriptor& D, const SectorGeometry& g, double px
   return best;
 }
 
-namespace {
 // FRONT-7: the acceptable position nearest to the midpoint. For each bearing β0 + k·(θ/2), |k·θ/2| ≤ max_shift,
 // the corridor from the node stays clear up to a range found by bisection (clear is monotone in range); from
 // min(that range, |mid|) inward in steps, the first point with clearance is the bearing's best. The bearing
@@ -154,6 +153,8 @@ std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const Sec
   for (int k = 0; k <= 2 * shifts; ++k) {
     const int steps = (k + 1) / 2;  // 0, 1, 1, 2, 2, ...: whole steps, alternating sign
     const double beta = beta0 + (k == 0 ? 0.0 : (k % 2 == 1 ? 1.0 : -1.0) * static_cast<double>(steps) * shift_step);
+    // Every point of a bearing Δ off mid's lies at least |mid|·sin Δ from it: no later bearing can do better.
+    if (best && rho0 * std::sin(std::min(steps * shift_step, std::numbers::pi / 2)) >= best_err) break;
     const double c = std::cos(beta), s = std::sin(beta);
     double reach = rho0;
     if (!clearTo(c, s, reach)) {
@@ -180,7 +181,6 @@ std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const Sec
   }
   return best;
 }
-}  // namespace
 
 CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& g, const Vec3& node_W,
                                 std::optional<double> prev_heading_rad, double height, const FrontierConfig& cfg,

@@ -92,6 +92,13 @@ CandidateSet frontierCandidates(const Descriptor& D, const SectorGeometry& geome
                                 std::optional<double> prev_heading_rad, double height, const FrontierConfig& cfg,
                                 const VisibilityConfig& vis);
 
+/// FRONT-7: the point nearest to mid (C frame, relative to the node) over bearings within ±max_shift_deg of
+/// mid's and ranges ≥ min_distance, whose distance to every return's arc is ≥ clearance and whose corridor from
+/// the node is Clear; nullopt when there is none (or |mid| < min_distance).
+std::optional<Eigen::Vector2d> placeWithClearance(const Descriptor& D, const SectorGeometry& geometry,
+                                                  const Eigen::Vector2d& mid, double height, const FrontierConfig& cfg,
+                                                  const VisibilityConfig& vis);
+
 /// FRONT-7: distance from a C-frame point to the nearest obstacle arc of D (+inf when D has no return).
 double obstacleClearance(const Descriptor& D, const SectorGeometry& geometry, double px, double py);
 

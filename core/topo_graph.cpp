@@ -19,6 +19,7 @@ GraphConfig GraphConfig::paperLiteral() {
   c.visibility.rule = SightRule::Window;
   c.min_node_spacing = 0.0;
   c.min_frontier_spacing = 0.0;
+  c.openings.enabled = false;
   return c;
 }
 
@@ -34,6 +35,7 @@ Status GraphConfig::validate() const {
   if (!std::isfinite(redundancy_range) || redundancy_range < 0.0 || redundancy_range > descriptor.d_max)
     return Error{"must be in [0, d_max] metres (0: d_max), got " + std::to_string(redundancy_range),
                  "graph.redundancy_range"};
+  if (Status s = openings.validate(); !s) return s;
   if (bounds &&
       (!bounds->min.allFinite() || !bounds->max.allFinite() || !(bounds->min.array() < bounds->max.array()).all()))
     return Error{"min must be finite and below max on every axis", "graph.bounds"};
@@ -398,7 +400,8 @@ std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
 
 std::size_t TopoGraph::bytes() const {
   std::size_t b =
-      sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() + geometry_.bytes();
+      sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() + geometry_.bytes() +
+      offered_.capacity() * sizeof(Vec3);
   for (const Node& n : nodes_) b += n.adjacent.capacity() * sizeof(Edge) + n.descriptor.bytes();
   return b;
 }
@@ -406,7 +409,7 @@ std::size_t TopoGraph::bytes() const {
 bool TopoGraph::operator==(const TopoGraph& o) const {
   return nodes_ == o.nodes_ && alive_ == o.alive_ && index_ == o.index_ && start_ == o.start_ &&
          last_waypoint_ == o.last_waypoint_ && waypoints_ == o.waypoints_ && frontiers_ == o.frontiers_ &&
-         edges_ == o.edges_ && removed_ == o.removed_;
+         edges_ == o.edges_ && removed_ == o.removed_ && offered_ == o.offered_;
 }
 
 TopoGraph::Shape TopoGraph::shape() const {

@@ -1,6 +1,6 @@
 #pragma once
 // The sparse topological graph (paper III-A, IV-C): visited WAYPOINT nodes holding their descriptor and
-// unvisited FRONTIER nodes, joined by line-of-sight edges with Euclidean costs. Spec: GRAPH-1 .. GRAPH-13.
+// unvisited FRONTIER nodes, joined by line-of-sight edges with Euclidean costs. Spec: GRAPH-1 .. GRAPH-13, OPEN-3.
 // Every operation either succeeds or returns an Error and leaves the graph exactly as it was (GRAPH-10).
 
 #include <cstddef>
@@ -11,6 +11,7 @@
 #include "omnitopo/core/descriptor.h"
 #include "omnitopo/core/frontier.h"
 #include "omnitopo/core/node_id.h"
+#include "omnitopo/core/openings.h"
 #include "omnitopo/core/packed_descriptor.h"
 #include "omnitopo/core/spatial_hash.h"
 #include "omnitopo/core/state_bytes.h"
@@ -75,6 +76,8 @@ struct GraphConfig {
   /// Nearer waypoints see more reliably, and a room glimpsed through a door from afar keeps its frontier.
   double redundancy_range = 0.0;
   std::optional<Box> bounds;  ///< exploration box: candidates outside it are dropped
+  /// What reopen() looks for before exploration may end (OPEN-1 .. OPEN-4).
+  OpeningConfig openings;
 
   /// The paper read literally: minimum depth per sector, window visibility (Δθ = 10°), heading filter,
   /// midpoints, no merging or spacing.
@@ -120,6 +123,12 @@ class TopoGraph {
   /// new frontiers from D not observed by any other waypoint, and line-of-sight edges from D (GRAPH-11 to 13).
   /// Error (the graph unchanged): id is not a live FRONTIER, position_W is not finite, or D does not fit the graph.
   Result<VisitReport> visit(NodeId id, const Vec3& position_W, const Descriptor& D);
+  /// OPEN-3: for each open border with unseen probes (unseenOpenings), a frontier placed toward the middle of
+  /// the unseen part with openings.clearance and a clear corridor from its waypoint, joined to it; an opening
+  /// whose point is out of bounds, crowded (GRAPH-11's spacing) or within min_node_spacing of a removed frontier
+  /// or of a place an earlier reopen offered (tried already) is counted, not added: each place is offered once,
+  /// so that exploration ends. Error (the graph unchanged) before the start exists.
+  Result<ReopenReport> reopen();
   /// Adds a frontier at position_W joined to the waypoint parent (no checks of sight; a low-level operation).
   /// Error (the graph unchanged): parent is not a live WAYPOINT, or position_W is not finite.
   Result<NodeId> addFrontier(const Vec3& position_W, NodeId parent);
@@ -227,6 +236,7 @@ class TopoGraph {
   SectorGeometry geometry_;
   std::vector<Node> nodes_;  // indexed by id; removed nodes stay as tombstones (alive_ false)
   std::vector<bool> alive_;
+  std::vector<Vec3> offered_;  // where reopen() placed frontiers, in order (OPEN-3: each place once)
   SpatialHash index_;
   NodeId start_, last_waypoint_;
   std::size_t waypoints_ = 0, frontiers_ = 0, edges_ = 0, removed_ = 0;

@@ -29,6 +29,7 @@ void TopoGraph::saveState(StateWriter& out) const {
   out.u32(start_.value);
   out.u32(last_waypoint_.value);
   out.u64(revision_);
+  out.vector(offered_, [](StateWriter& w, const Vec3& p) { w.vec3(p); });
   index_.saveState(out);
 }
 
@@ -71,6 +72,7 @@ Result<TopoGraph> TopoGraph::loadState(StateReader& in, const GraphConfig& cfg) 
   g.start_ = NodeId{in.u32("graph.start")};
   g.last_waypoint_ = NodeId{in.u32("graph.last_waypoint")};
   g.revision_ = in.u64("graph.revision");
+  in.vector(g.offered_, "graph.offered", 24, [](StateReader& r, Vec3& p) { p = r.vec3("graph.offered"); });
   g.index_.loadState(in);
   if (!in.ok()) return in.error();
   for (std::size_t i = 0; i < g.nodes_.size(); ++i) {
@@ -125,6 +127,8 @@ Status TopoGraph::checkLoaded() const {
         return bad(i, "GRAPH-5", "its parent must be a live waypoint it is joined to");
     }
   }
+  for (const Vec3& p : offered_)
+    if (!p.allFinite()) return bad(0, "OPEN-3", "a place offered for an opening is not finite");
   if (index_.size() != waypoints_ + frontiers_) return bad(0, "GRAPH-8", "the index holds other nodes");
   if (half_edges % 2 != 0) return bad(0, "GRAPH-8", "an odd number of half-edges");
   if (nodes_.empty()) {

@@ -99,6 +99,14 @@ void Explorer::failAttempt(NodeId target) {
   fire(Event::AttemptFailed);
 }
 
+void Explorer::reopen() {
+  auto r = graph_.reopen();
+  OMNITOPO_ENSURES("EXPL-1", r.ok());
+  ++stats_.opening_checks;
+  stats_.openings_found += r.value().openings;
+  stats_.reopened += r.value().added.size();
+}
+
 void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& position, double t, Step& out) {
   OMNITOPO_EXPECTS("EXPL-8", phase_ == Phase::Replan);
   const double t1 = clock_();
@@ -111,9 +119,17 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
   const Vec3 expected_v = moving ? flown.velocity(t) : Vec3::Zero();
   atsp::Options opt;
   opt.now_s = clock_;
-  auto gp =
-      graph_.frontierCount() == 0 ? std::nullopt : planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
-  if (!gp && graph_.frontierCount() > 0) {
+  std::optional<GlobalPlan> gp;
+  bool looked = false;  // for openings, after the last frontier went
+  // Twice at most: frontiers cut off by blocked edges are removed, then the openings are looked for once more.
+  for (int round = 0; round < 2 && !gp; ++round) {
+    if (graph_.frontierCount() == 0 && cfg_.graph.openings.enabled) {
+      reopen();
+      looked = true;
+    }
+    if (graph_.frontierCount() == 0) break;
+    gp = planGlobal(graph_, current_, {}, cfg_.global, opt, blocked_edges_);
+    if (gp) break;
     // Every frontier left is cut off by blocked edges (EXPL-3): unreachable, removed and counted.
     for (NodeId f : graph_.frontierIds()) {
       const Status s = graph_.removeFrontier(f);
@@ -126,7 +142,7 @@ void Explorer::plan(const Frame& frame, const Descriptor& D, const Vec3& positio
   if (gp && gp->used_atsp) ++stats_.atsp_calls;
   out.command.replanned = true;
   if (!gp) {
-    OMNITOPO_ENSURES("EXPL-1", graph_.frontierCount() == 0);
+    OMNITOPO_ENSURES("EXPL-1", graph_.frontierCount() == 0 && (looked || !cfg_.graph.openings.enabled));
     motion_->halt(position, t);
     dropTarget();
     fire(Event::NothingLeft);

@@ -56,6 +56,8 @@ class Explorer : public ExplorationPolicy {
            std::function<double()> clock);
   void fire(Event event);
   NodeId planningOrigin(const Descriptor& D, const Vec3& position) const;
+  // OPEN-3: frontiers for the openings no waypoint saw, counted in the stats.
+  void reopen();
   // Phase::Replan: the next target and the motion's plan to it, or Finished.
   void plan(const Frame& frame, const Descriptor& D, const Vec3& position, double t, Step& out);
   // Phase::Flying and Phase::BrakingToVisit: the visit, node correction and the attempt's checks.

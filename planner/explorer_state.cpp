@@ -10,7 +10,7 @@ namespace omnitopo::planner {
 
 namespace {
 // A new counter must be checkpointed too: the size check fails when one is added without this list.
-constexpr std::size_t kStatsCounts = 21, kStatsFigures = 3;
+constexpr std::size_t kStatsCounts = 24, kStatsFigures = 3;
 static_assert(sizeof(ExplorerStats) == kStatsCounts * sizeof(std::size_t) + kStatsFigures * sizeof(double));
 
 template <class F>
@@ -24,6 +24,9 @@ void eachStat(ExplorerStats& s, const F& f) {
                          &s.removed_by_correction,
                          &s.correction_visits,
                          &s.unreachable_removed,
+                         &s.opening_checks,
+                         &s.openings_found,
+                         &s.reopened,
                          &s.blocked_stops,
                          &s.blocked_edges,
                          &s.blocked_visits,

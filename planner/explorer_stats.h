@@ -23,6 +23,9 @@ struct ExplorerStats {
   std::size_t correction_visits = 0;  ///< Invalid targets visited where the vehicle came to rest
   /// Frontiers removed as unreachable: max_attempts failed, or cut off by blocked edges (EXPL-3).
   std::size_t unreachable_removed = 0;
+  std::size_t opening_checks = 0;  ///< times no frontier was left and the openings were looked for (OPEN-3)
+  std::size_t openings_found = 0;  ///< open borders with unseen probes those checks found
+  std::size_t reopened = 0;        ///< frontiers made for them
   /// Times the follower's blocked-ahead check stopped the vehicle (blocked_visits included).
   std::size_t blocked_stops = 0;
   /// Graph edges found blocked in flight, never planned again (EXPL-3).

@@ -13,7 +13,7 @@
 namespace omnitopo::explore {
 
 /// The format version this build writes and reads.
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 /// Bytes before the payload: magic, version, length.
 inline constexpr std::size_t kCheckpointHeaderBytes = 20;
 

@@ -48,6 +48,14 @@ void declareVisibility(Group<VisibilityConfig>& g) {
            "w of node correction's check: an obstacle on the line to the target");
 }
 
+void declareOpenings(Group<OpeningConfig>& g) {
+  g.key("enabled", &OpeningConfig::enabled, "", "look for unseen openings before finishing (off: the paper's end)")
+      .key("margin", &OpeningConfig::margin, "m", "probes lie this far beyond an open border")
+      .key("shell", &OpeningConfig::shell, "m", "a probe this near behind another waypoint's return counts as seen (< margin)")
+      .key("min_jump", &OpeningConfig::min_jump, "m", "depth jumps larger than this cast a shadow (≥ 2 x margin)")
+      .key("clearance", &OpeningConfig::clearance, "m", "a frontier made for an opening keeps this from returns");
+}
+
 void declareGraph(Group<GraphConfig>& g) {
   g.group("descriptor", &GraphConfig::descriptor, "the depth descriptor (paper eq. 1); d_max is the sensor's",
           declareDescriptor)
@@ -57,7 +65,9 @@ void declareGraph(Group<GraphConfig>& g) {
       .key("min_frontier_spacing", &GraphConfig::min_frontier_spacing, "m",
            "and nearer than this to a frontier (GRAPH-11)")
       .key("redundancy_range", &GraphConfig::redundancy_range, "m",
-           "the redundancy filter asks waypoints within this distance (0: d_max)");
+           "the redundancy filter asks waypoints within this distance (0: d_max)")
+      .group("openings", &GraphConfig::openings, "what must be seen before exploration ends (OPEN-1 .. OPEN-4)",
+             declareOpenings);
 }
 
 void declareGlobal(Group<planner::GlobalPlannerConfig>& g) {
