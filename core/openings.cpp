@@ -106,6 +106,7 @@ bool seenByOtherWaypoint(const TopoGraph& graph, const Vec3& p, NodeId except, d
 }
 
 std::vector<Probe> unseenOpenings(const TopoGraph& graph, const OpeningConfig& cfg) {
+  OMNITOPO_EXPECTS("OPEN-4", cfg.validate().ok());
   const GraphConfig& gc = graph.config();
   Unpacked unpacked(graph);
   std::vector<Probe> out;

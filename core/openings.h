@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "omnitopo/core/contract.h"
+#include "omnitopo/core/frame.h"
 #include "omnitopo/core/node_id.h"
 #include "omnitopo/core/result.h"
-#include "omnitopo/core/frame.h"
 
 namespace omnitopo {
 
@@ -56,7 +56,7 @@ bool seenByOtherWaypoint(const TopoGraph& graph, const Vec3& p, NodeId except, d
 
 /// What TopoGraph::reopen did.
 struct ReopenReport {
-  std::size_t openings = 0;          ///< groups of unseen probes found (one per open border)
+  std::size_t openings = 0;           ///< groups of unseen probes found (one per open border)
   std::size_t dropped_placement = 0;  ///< no point with clearance and a clear corridor from the waypoint
   std::size_t dropped_spacing = 0;    ///< crowded by a live node (GRAPH-11's spacing)
   std::size_t dropped_tried = 0;      ///< a removed frontier lies within min_node_spacing: tried and given up

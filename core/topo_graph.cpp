@@ -399,9 +399,8 @@ std::vector<NodeId> TopoGraph::nodesWithin(const Vec3& p, double radius) const {
 }
 
 std::size_t TopoGraph::bytes() const {
-  std::size_t b =
-      sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() + geometry_.bytes() +
-      offered_.capacity() * sizeof(Vec3);
+  std::size_t b = sizeof(*this) + nodes_.capacity() * sizeof(Node) + alive_.capacity() / 8 + index_.bytes() +
+                  geometry_.bytes() + offered_.capacity() * sizeof(Vec3);
   for (const Node& n : nodes_) b += n.adjacent.capacity() * sizeof(Edge) + n.descriptor.bytes();
   return b;
 }

@@ -51,7 +51,8 @@ void declareVisibility(Group<VisibilityConfig>& g) {
 void declareOpenings(Group<OpeningConfig>& g) {
   g.key("enabled", &OpeningConfig::enabled, "", "look for unseen openings before finishing (off: the paper's end)")
       .key("margin", &OpeningConfig::margin, "m", "probes lie this far beyond an open border")
-      .key("shell", &OpeningConfig::shell, "m", "a probe this near behind another waypoint's return counts as seen (< margin)")
+      .key("shell", &OpeningConfig::shell, "m",
+           "a probe this near behind another waypoint's return counts as seen (< margin)")
       .key("min_jump", &OpeningConfig::min_jump, "m", "depth jumps larger than this cast a shadow (≥ 2 x margin)")
       .key("clearance", &OpeningConfig::clearance, "m", "a frontier made for an opening keeps this from returns");
 }

@@ -93,8 +93,8 @@ RC_GTEST_PROP(Openings, aLoneWaypointsProbesAreItsOpenBordersAllUnseen, ()) {
   TopoGraph g = TopoGraph::create(cfg).value();
   RC_ASSERT(g.addStart(P, D).ok());
   const std::vector<Probe> got = unseenOpenings(g, cfg.openings);
-  const std::vector<RefProbe> want = referenceProbes(P, g.find(g.start())->descriptor.unpack(), cfg.openings,
-                                                     cfg.frontier.max_interval_deg);
+  const std::vector<RefProbe> want =
+      referenceProbes(P, g.find(g.start())->descriptor.unpack(), cfg.openings, cfg.frontier.max_interval_deg);
   RC_ASSERT(got.size() == want.size());
   // The same places, and the same partition into groups.
   std::vector<int> got_group;
@@ -198,7 +198,7 @@ TEST(Openings, aRoomSeenThroughItsDoorGetsAFrontierTheCandidateRulesDrop) {
   // A corridor along y in [0, 1.4] with a 0.8 m door (x 3.1 - 3.9) in its 0.6 m thick north wall to a 3 x 1.5 m
   // room, seen at an angle from (2.5, 0.5): the part of the room behind the door's east jamb is not seen.
   Scene s;
-  s.rects = {{-1, -0.2, 10, 0.0}, {-1, 1.4, 3.1, 2.0}, {3.9, 1.4, 10, 2.0}, {2.0, 3.5, 5.0, 3.7},
+  s.rects = {{-1, -0.2, 10, 0.0},  {-1, 1.4, 3.1, 2.0},  {3.9, 1.4, 10, 2.0}, {2.0, 3.5, 5.0, 3.7},
              {1.8, 2.0, 2.0, 3.7}, {5.0, 2.0, 5.2, 3.7}, {-1, 0, -0.8, 1.4}};
   GraphConfig cfg;
   cfg.bounds = Box{Vec3(-0.8, 0.0, 0.0), Vec3(10, 3.5, 2.0)};

@@ -205,8 +205,11 @@ TEST(Checkpoint, aFlippedBitAnywhereIsRefusedByName) {
 // spec: CKPT-1
 TEST(Checkpoint, anotherFormatVersionIsRefusedWithBothVersions) {
   Bytes file = someCheckpointFile();
-  setVersion(file, 2);
-  EXPECT_NE(decodeError(file).find("format version 2, this build reads version 1"), std::string::npos)
+  const std::uint32_t other = explore::kCheckpointVersion + 1;
+  setVersion(file, other);
+  EXPECT_NE(decodeError(file).find("format version " + std::to_string(other) + ", this build reads version " +
+                                   std::to_string(explore::kCheckpointVersion)),
+            std::string::npos)
       << decodeError(file);
   setVersion(file, explore::kCheckpointVersion);
   EXPECT_EQ(decodeError(file), "accepted");
