@@ -95,6 +95,7 @@ Status OpeningConfig::validate() const {
   if (!inRange(shell, 0.0, 10.0) || shell >= margin)
     return Error{"must be in [0, 10] metres and below margin", "graph.openings.shell"};
   if (!inRange(clearance, 0.0, 10.0)) return Error{"must be in [0, 10] metres", "graph.openings.clearance"};
+  if (!inRange(aim_beyond, 0.0, 10.0)) return Error{"must be in [0, 10] metres", "graph.openings.aim_beyond"};
   if (!std::isfinite(min_jump) || min_jump < 2.0 * margin)
     return Error{"must be finite and at least 2 x margin", "graph.openings.min_jump"};
   return Ok{};
@@ -160,7 +161,8 @@ Result<ReopenReport> TopoGraph::reopen() {
     const NodeId wid = aim.waypoint;
     const Descriptor Dw = nodes_[wid.value].descriptor.unpack();
     const Vec3 origin = nodes_[wid.value].position_W;
-    const Eigen::Vector2d toward(aim.position_W.x() - origin.x(), aim.position_W.y() - origin.y());
+    Eigen::Vector2d toward(aim.position_W.x() - origin.x(), aim.position_W.y() - origin.y());
+    toward *= (toward.norm() + oc.aim_beyond) / toward.norm();  // |toward| ≥ margin > 0
     const auto placed = placeWithClearance(Dw, geometry_, toward, cfg_.descriptor.height, placement, sight);
     const Vec3 p = placed ? Vec3(origin.x() + placed->x(), origin.y() + placed->y(), origin.z()) : origin;
     if (!placed || (cfg_.bounds && !cfg_.bounds->contains(p))) {

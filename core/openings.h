@@ -33,7 +33,11 @@ struct OpeningConfig {
   /// Distance from a frontier placed for an opening to every return of its waypoint, metres: the body radius
   /// plus a margin, smaller than the candidate rules' (a door of 0.8 m leaves 0.4 m either side of its middle).
   double clearance = 0.3;
-  /// OPEN-4: margin in (0, 10], shell in [0, margin), clearance in [0, 10], min_jump ≥ 2 · margin, all finite;
+  /// The frontier is placed toward a point this far beyond the probe (on the line from its waypoint): nearest to
+  /// the probe itself, it would hug the corner that casts the shadow, where the vehicle cannot stop. Metres.
+  double aim_beyond = 1.0;
+  /// OPEN-4: margin in (0, 10], shell in [0, margin), clearance and aim_beyond in [0, 10], min_jump ≥ 2 · margin,
+  /// all finite;
   /// otherwise an Error whose where is "graph.openings.<field>".
   Status validate() const;
 };

@@ -54,7 +54,8 @@ void declareOpenings(Group<OpeningConfig>& g) {
       .key("shell", &OpeningConfig::shell, "m",
            "a probe this near behind another waypoint's return counts as seen (< margin)")
       .key("min_jump", &OpeningConfig::min_jump, "m", "depth jumps larger than this cast a shadow (≥ 2 x margin)")
-      .key("clearance", &OpeningConfig::clearance, "m", "a frontier made for an opening keeps this from returns");
+      .key("clearance", &OpeningConfig::clearance, "m", "a frontier made for an opening keeps this from returns")
+      .key("aim_beyond", &OpeningConfig::aim_beyond, "m", "it is placed toward a point this far beyond the probe");
 }
 
 void declareGraph(Group<GraphConfig>& g) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -213,12 +214,14 @@ TEST(Openings, aRoomSeenThroughItsDoorGetsAFrontierTheCandidateRulesDrop) {
   EXPECT_TRUE(room_probe);
   const ReopenReport r = g.reopen().value();
   ASSERT_FALSE(r.added.empty());
-  // One of them stands where the room shows: at the door or inside it, in free space.
+  // One of them stands where the room shows: in its door or inside it, in free space.
+  std::string where;
   const bool at_door = std::any_of(r.added.begin(), r.added.end(), [&](NodeId id) {
     const Vec3& p = g.find(id)->position_W;
-    return p.x() > 2.5 && p.x() < 4.5 && p.y() > 1.0 && !s.occupied(p.x(), p.y());
+    where += " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+    return p.x() > 2.0 && p.x() < 5.0 && p.y() > 1.4 && !s.occupied(p.x(), p.y());
   });
-  EXPECT_TRUE(at_door);
+  EXPECT_TRUE(at_door) << "frontiers at" << where;
 }
 
 // spec: OPEN-4
@@ -241,6 +244,9 @@ TEST(Openings, aBadConfigNamesItsField) {
   c = {};
   c.clearance = 11.0;
   EXPECT_EQ(where(c), "graph.openings.clearance");
+  c = {};
+  c.aim_beyond = -1.0;
+  EXPECT_EQ(where(c), "graph.openings.aim_beyond");
   c = {};
   c.min_jump = 0.5;  // below 2 x margin
   EXPECT_EQ(where(c), "graph.openings.min_jump");
