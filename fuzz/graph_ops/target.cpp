@@ -1,5 +1,5 @@
 // Fuzz target: bytes → a sequence of graph operations (start, visit with a generated descriptor, add frontier,
-// connect, remove, check target) with arbitrary ids and positions. Checked builds run checkInvariants after
+// connect, remove, check target, reopen) with arbitrary ids and positions. Checked builds run checkInvariants after
 // every mutation; a failed operation must leave the graph unchanged (GRAPH-10).
 
 #include <cstdint>
@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int n = cfg.descriptor.sectorCount();
   const float d_max = static_cast<float>(cfg.descriptor.d_max);
   for (int step = 0; step < 64 && !in.empty(); ++step) {
-    const std::uint8_t op = in.take<std::uint8_t>() % 6;
+    const std::uint8_t op = in.take<std::uint8_t>() % 7;
     const NodeId a{in.below(static_cast<std::uint32_t>(g.idCount() + 2))};
     const NodeId b{in.below(static_cast<std::uint32_t>(g.idCount() + 2))};
     const Vec3 p(in.take<std::int8_t>() / 8.0, in.take<std::int8_t>() / 8.0, 1.0);
@@ -45,6 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 3: ok = g.connect(a, b).ok(); break;
       case 4: ok = g.removeFrontier(a).ok(); break;
       case 5: ok = g.checkTarget(a, p, descriptorFrom(in, n, d_max)).ok(); break;
+      case 6: ok = g.reopen().ok(); break;
     }
     if (!ok && !(g == before)) __builtin_trap();
   }
