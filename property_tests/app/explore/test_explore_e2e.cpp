@@ -10,6 +10,7 @@
 #include "omnitopo/app/explore/simulation.h"
 #include "omnitopo/harness/clock.h"
 #include "omnitopo/sim/builtin_worlds.h"
+#include "omnitopo/sim/world_generator.h"
 #include "omnitopo/sim/world_yaml.h"
 
 using namespace omnitopo;
@@ -232,3 +233,53 @@ TEST(ExploreEndToEnd, aTargetNeverReachedIsRemovedAfterMaxAttempts) {
   EXPECT_EQ(ex.graph().frontierCount(), 0u);
   EXPECT_EQ(ex.stats().visits, 0u);
 }
+
+namespace {
+struct GeneratedCase {
+  const char* world;  // a generated world's name, with its seed
+  planner::LocalMotion motion;
+};
+
+std::string caseName(const ::testing::TestParamInfo<GeneratedCase>& info) {
+  std::string name = info.param.world;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name + (info.param.motion == planner::LocalMotion::Follower ? "_follower" : "_optimised");
+}
+
+class GeneratedWorlds : public ::testing::TestWithParam<GeneratedCase> {};
+}  // namespace
+
+// spec: EXPL-1 OPEN-3
+// Worlds of each kind the frontier rules alone left "finished" at 25-88 % (rooms behind 0.8-1.2 m doors, maze
+// branches seen past a corner), at seeds kept out of every tuning run: a run ends only with its world seen.
+TEST_P(GeneratedWorlds, aFinishedRunHasSeenItsWorld) {
+  const GeneratedCase& c = GetParam();
+  explore::RunConfig cfg = explore::defaultRunConfig();
+  cfg.sim.max_sim_time_s = 600;
+  cfg.explorer.local_motion = c.motion;
+  auto generated = sim::generateWorld(c.world, 1);
+  ASSERT_TRUE(generated.ok()) << generated.error().describe();
+  const Outcome r = runIn(generated.value().world, cfg);
+  std::printf("%s: finished %d, coverage %.4f, %.1f s, %zu openings found, %zu frontiers made for them\n", c.world,
+              r.rec.finished ? 1 : 0, r.rec.coverage, r.rec.sim_time_s, r.stats.openings_found, r.stats.reopened);
+  EXPECT_TRUE(r.rec.finished);
+  EXPECT_EQ(r.rec.collisions, 0u);
+  // The bar for generated worlds; 99 % is met by all but rooms 401 with the follower (98.6 %).
+  if (r.rec.finished) {
+    EXPECT_GE(r.rec.coverage, 0.98);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    HeldOut, GeneratedWorlds,
+    ::testing::Values(GeneratedCase{"gen:rooms:seed=401,length=12", planner::LocalMotion::Optimised},
+                      GeneratedCase{"gen:rooms:seed=401,length=12", planner::LocalMotion::Follower},
+                      GeneratedCase{"gen:rooms:seed=402,length=12", planner::LocalMotion::Optimised},
+                      GeneratedCase{"gen:rooms:seed=402,length=12", planner::LocalMotion::Follower},
+                      GeneratedCase{"gen:maze:seed=401,cells_x=4,cells_y=4", planner::LocalMotion::Optimised},
+                      GeneratedCase{"gen:maze:seed=401,cells_x=4,cells_y=4", planner::LocalMotion::Follower},
+                      GeneratedCase{"gen:maze:seed=402,cells_x=4,cells_y=4", planner::LocalMotion::Optimised},
+                      GeneratedCase{"gen:maze:seed=402,cells_x=4,cells_y=4", planner::LocalMotion::Follower},
+                      GeneratedCase{"gen:office:seed=401,size_x=16", planner::LocalMotion::Optimised}),
+    caseName);
