@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include "omnitopo/core/sector_math.h"
@@ -55,24 +56,29 @@ std::vector<Probe> probesOf(const Node& w, const Descriptor& D, const OpeningCon
   };
   int group = 0;
   // Empty runs, walked from a sector with a return so that a run through sector 0 stays whole; a run is one
-  // border per max_interval_deg, as FRONT-4 splits it.
+  // border per max_interval_deg, as FRONT-4 splits it. A run is an opening only when the gap it shows at its
+  // nearer bounding return is wide enough for the body (2 · clearance): not a slit between two pillars.
   const int max_sectors = std::max(1, static_cast<int>(std::floor(max_interval_deg * n / 360.0 + 1e-9)));
   int anchor = -1;
   for (int j = 0; j < n && anchor < 0; ++j)
     if (!D.isEmptySector(j)) anchor = j;
-  int run_length = 0;
   for (int step = 1; step <= n; ++step) {
-    const int j = anchor < 0 ? step - 1 : (anchor + step) % n;
-    if (!D.isEmptySector(j)) {
-      if (run_length > 0) ++group;
-      run_length = 0;
-      continue;
+    const int first = anchor < 0 ? step - 1 : (anchor + step) % n;
+    if (!D.isEmptySector(first) || (anchor >= 0 && D.isEmptySector((first - 1 + n) % n))) continue;
+    int length = 0;
+    while (length < n && D.isEmptySector((first + length) % n)) ++length;
+    if (anchor >= 0) {
+      const double bound = std::min(D[(first - 1 + n) % n], D[(first + length) % n]);
+      if (2.0 * bound * std::sin(std::min(0.5 * length * width, 0.5 * std::numbers::pi)) < 2.0 * cfg.clearance)
+        continue;
     }
-    if (run_length > 0 && run_length % max_sectors == 0) ++group;
-    ++run_length;
-    out.push_back({w.id, group, at((j + 0.5) * width, d_max + cfg.margin)});
+    for (int k = 0; k < length; ++k) {
+      if (k > 0 && k % max_sectors == 0) ++group;
+      out.push_back({w.id, group, at((first + k + 0.5) * width, d_max + cfg.margin)});
+    }
+    ++group;
+    if (anchor < 0) break;
   }
-  if (run_length > 0) ++group;
   // Shadows of depth jumps: behind the nearer sector, along the border it shares with the farther one.
   for (int j = 0; j < n && n > 1; ++j) {
     const int k = (j + 1) % n;

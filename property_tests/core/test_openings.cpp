@@ -34,24 +34,28 @@ std::vector<RefProbe> referenceProbes(const Vec3& P, const Descriptor& D, const 
   std::vector<RefProbe> out;
   int group = 0;
   const int split = std::max(1, static_cast<int>(std::floor(max_interval_deg * n / 360.0 + 1e-9)));
-  int first_full = -1;
-  for (int j = n - 1; j >= 0; --j)
-    if (!D.isEmptySector(j)) first_full = j;
-  // Runs start right after a sector with a return; all empty: one run from sector 0.
-  std::vector<int> order;
-  for (int k = 1; k <= n; ++k) order.push_back(first_full < 0 ? k - 1 : (first_full + k) % n);
-  int len = 0;
-  for (int j : order) {
-    if (!D.isEmptySector(j)) {
-      if (len > 0) ++group;
-      len = 0;
-      continue;
+  // Runs of empty sectors; one with returns at both ends is an opening when its chord at the nearer of them,
+  // 2 r sin(min(width / 2, 90°)), is at least 2 x clearance.
+  std::vector<bool> in_run(n, false);
+  for (int j = 0; j < n; ++j) {
+    if (!D.isEmptySector(j) || in_run[j]) continue;
+    int first = j;
+    int guard = 0;
+    while (D.isEmptySector((first - 1 + n) % n) && guard++ < n) first = (first - 1 + n) % n;
+    int len = 0;
+    while (len < n && D.isEmptySector((first + len) % n)) in_run[(first + len++) % n] = true;
+    if (len < n) {
+      const double r = std::min(D[(first - 1 + n) % n], D[(first + len) % n]);
+      if (2.0 * r * std::sin(std::min(0.5 * len * th, 0.5 * std::numbers::pi)) < 2.0 * oc.clearance) continue;
+    } else {
+      first = 0;
     }
-    if (len > 0 && len % split == 0) ++group;
-    ++len;
-    out.push_back({at((j + 0.5) * th, D.dMax() + oc.margin), group});
+    for (int k = 0; k < len; ++k) {
+      if (k > 0 && k % split == 0) ++group;
+      out.push_back({at((first + k + 0.5) * th, D.dMax() + oc.margin), group});
+    }
+    ++group;
   }
-  if (len > 0) ++group;
   for (int j = 0; j < n; ++j) {
     const int k = (j + 1) % n;
     if (!(std::abs(D[j] - D[k]) > oc.min_jump)) continue;
