@@ -102,6 +102,7 @@ Status OpeningConfig::validate() const {
     return Error{"must be in [0, 10] metres and below margin", "graph.openings.shell"};
   if (!inRange(clearance, 0.0, 10.0)) return Error{"must be in [0, 10] metres", "graph.openings.clearance"};
   if (!inRange(aim_beyond, 0.0, 10.0)) return Error{"must be in [0, 10] metres", "graph.openings.aim_beyond"};
+  if (!inRange(depth, 0.0, 10.0)) return Error{"must be in [0, 10] metres", "graph.openings.depth"};
   if (!std::isfinite(min_jump) || min_jump < 2.0 * margin)
     return Error{"must be finite and at least 2 x margin", "graph.openings.min_jump"};
   return Ok{};
@@ -122,7 +123,12 @@ std::vector<Probe> unseenOpenings(const TopoGraph& graph, const OpeningConfig& c
     if (w.type != NodeType::Waypoint) continue;
     for (const Probe& p : probesOf(w, unpacked.of(id), cfg, gc.frontier.max_interval_deg)) {
       if (gc.bounds && !gc.bounds->contains(p.position_W)) continue;
-      if (!seenBy(graph, unpacked, p.position_W, id, cfg.shell)) out.push_back(p);
+      if (seenBy(graph, unpacked, p.position_W, id, cfg.shell)) continue;
+      // The unseen space must reach `depth` further out, or it is a sliver behind a trunk that other views
+      // around it have seen.
+      const Vec3 out_dir = Vec3(p.position_W.x() - w.position_W.x(), p.position_W.y() - w.position_W.y(), 0.0);
+      const Vec3 deep = p.position_W + cfg.depth * out_dir / out_dir.norm();
+      if (!seenBy(graph, unpacked, deep, id, cfg.shell)) out.push_back(p);
     }
   }
   OMNITOPO_ENSURES("OPEN-2", std::is_sorted(out.begin(), out.end(), [](const Probe& a, const Probe& b) {

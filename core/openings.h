@@ -25,6 +25,9 @@ struct OpeningConfig {
   bool enabled = true;
   /// Probes lie this far beyond an open border (behind a depth jump's nearer side, beyond the d_max arc), metres.
   double margin = 0.4;
+  /// A probe counts only when the point this much further out on its bearing is unseen too: unseen space at
+  /// least this deep, not a sliver behind a trunk that the views around it have seen. Metres.
+  double depth = 1.0;
   /// A probe within this distance behind another waypoint's return counts as seen: it is that surface, metres.
   /// Below margin, so that a view from the same place does not count the shadow behind its own edge as seen.
   double shell = 0.2;
@@ -36,9 +39,8 @@ struct OpeningConfig {
   /// The frontier is placed toward a point this far beyond the probe (on the line from its waypoint): nearest to
   /// the probe itself, it would hug the corner that casts the shadow, where the vehicle cannot stop. Metres.
   double aim_beyond = 1.0;
-  /// OPEN-4: margin in (0, 10], shell in [0, margin), clearance and aim_beyond in [0, 10], min_jump ≥ 2 · margin,
-  /// all finite;
-  /// otherwise an Error whose where is "graph.openings.<field>".
+  /// OPEN-4: margin in (0, 10], shell in [0, margin), clearance, aim_beyond and depth in [0, 10], min_jump ≥ 2 ·
+  /// margin, all finite; otherwise an Error whose where is "graph.openings.<field>".
   Status validate() const;
 };
 

@@ -51,6 +51,7 @@ void declareVisibility(Group<VisibilityConfig>& g) {
 void declareOpenings(Group<OpeningConfig>& g) {
   g.key("enabled", &OpeningConfig::enabled, "", "look for unseen openings before finishing (off: the paper's end)")
       .key("margin", &OpeningConfig::margin, "m", "probes lie this far beyond an open border")
+      .key("depth", &OpeningConfig::depth, "m", "and so must the point this much further out (not a sliver)")
       .key("shell", &OpeningConfig::shell, "m",
            "a probe this near behind another waypoint's return counts as seen (< margin)")
       .key("min_jump", &OpeningConfig::min_jump, "m", "depth jumps larger than this cast a shadow (≥ 2 x margin)")

@@ -117,6 +117,7 @@ RC_GTEST_PROP(Openings, aLoneWaypointsProbesAreItsOpenBordersAllUnseen, ()) {
 RC_GTEST_PROP(Openings, aProbeIsListedExactlyWhenNoOtherWaypointSawItAndItIsInBounds, ()) {
   GraphConfig cfg = smallConfig();
   cfg.openings.shell = *rc::gen::inRange(0, 4) * 0.1;
+  cfg.openings.depth = *rc::gen::inRange(0, 4) * 0.5;
   if (*rc::gen::arbitrary<bool>()) cfg.bounds = Box{Vec3(-6, -6, 0), Vec3(*rc::gen::inRange(0, 8), 6, 3)};
   const int n = cfg.descriptor.sectorCount();
   const float d_max = static_cast<float>(cfg.descriptor.d_max);
@@ -129,12 +130,16 @@ RC_GTEST_PROP(Openings, aProbeIsListedExactlyWhenNoOtherWaypointSawItAndItIsInBo
   const Descriptor DA = g.find(g.start())->descriptor.unpack(), DB = g.find(f)->descriptor.unpack();
   const double h = cfg.descriptor.height;
   std::vector<std::pair<NodeId, Vec3>> want;
+  const auto unseen = [&](const Vec3& from, const Vec3& p, const Vec3& other, const Descriptor& Do) {
+    const Vec3 dir = Vec3(p.x() - from.x(), p.y() - from.y(), 0.0).normalized();
+    const Vec3 deep = p + cfg.openings.depth * dir;
+    return (!cfg.bounds || cfg.bounds->contains(p)) && !referenceSeen(other, Do, p, cfg.openings.shell, h) &&
+           !referenceSeen(other, Do, deep, cfg.openings.shell, h);
+  };
   for (const RefProbe& r : referenceProbes(A, DA, cfg.openings, cfg.frontier.max_interval_deg))
-    if ((!cfg.bounds || cfg.bounds->contains(r.p)) && !referenceSeen(B, DB, r.p, cfg.openings.shell, h))
-      want.push_back({g.start(), r.p});
+    if (unseen(A, r.p, B, DB)) want.push_back({g.start(), r.p});
   for (const RefProbe& r : referenceProbes(B, DB, cfg.openings, cfg.frontier.max_interval_deg))
-    if ((!cfg.bounds || cfg.bounds->contains(r.p)) && !referenceSeen(A, DA, r.p, cfg.openings.shell, h))
-      want.push_back({f, r.p});
+    if (unseen(B, r.p, A, DA)) want.push_back({f, r.p});
   const std::vector<Probe> got = unseenOpenings(g, cfg.openings);
   RC_ASSERT(got.size() == want.size());
   for (std::size_t i = 0; i < got.size(); ++i) {
@@ -248,6 +253,9 @@ TEST(Openings, aBadConfigNamesItsField) {
   c = {};
   c.clearance = 11.0;
   EXPECT_EQ(where(c), "graph.openings.clearance");
+  c = {};
+  c.depth = 20.0;
+  EXPECT_EQ(where(c), "graph.openings.depth");
   c = {};
   c.aim_beyond = -1.0;
   EXPECT_EQ(where(c), "graph.openings.aim_beyond");
