@@ -56,8 +56,9 @@ std::vector<Probe> probesOf(const Node& w, const Descriptor& D, const OpeningCon
   };
   int group = 0;
   // Empty runs, walked from a sector with a return so that a run through sector 0 stays whole; a run is one
-  // border per max_interval_deg, as FRONT-4 splits it. A run is an opening only when the gap it shows at its
-  // nearer bounding return is wide enough for the body (2 · clearance): not a slit between two pillars.
+  // border per max_interval_deg of sectors from its first (not FRONT-4's near-equal parts). A run is an opening
+  // only when the gap it shows at its nearer bounding return is wide enough for the body (2 · clearance): not a
+  // slit between two pillars.
   const int max_sectors = std::max(1, static_cast<int>(std::floor(max_interval_deg * n / 360.0 + 1e-9)));
   int anchor = -1;
   for (int j = 0; j < n && anchor < 0; ++j)
